@@ -1,0 +1,1 @@
+naut_stage(diag SOURCES source.cpp diagnostics.cpp)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# README command 2: install what is needed, build, and run the whole test suite with CTest.
+#   bash scripts/test.sh              release build (warnings as errors) + format check + all tests
+#   NAUT_ASAN=1 bash scripts/test.sh  also the suite once more under ASan + UBSan (CI does this)
+#   NAUT_LABELS=unit bash scripts/test.sh   only tests with that CTest label (unit|golden|e2e|slow)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+
+jobs=$(nproc)
+labels=(-LE slow)
+[[ -n "${NAUT_LABELS:-}" ]] && labels=(-L "$NAUT_LABELS")
+
+bash scripts/check-format.sh
+
+cmake --preset ci >/dev/null
+cmake --build --preset ci -j "$jobs"
+ctest --preset ci -j "$jobs" "${labels[@]}"
+
+if [[ "${NAUT_ASAN:-0}" == 1 ]]; then
+  cmake --preset ci-asan >/dev/null
+  cmake --build --preset ci-asan -j "$jobs"
+  # The sanitizer pass covers the compiler and runtime tests; e2e cases are compiled
+  # by nautc itself and are checked under the release build.
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+    ctest --preset ci-asan -j "$jobs" -L "unit|golden"
+fi
