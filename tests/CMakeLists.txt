@@ -12,7 +12,7 @@ function(naut_gtest name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir unit golden runtime e2e import)
+foreach(dir unit golden runtime e2e import schemes)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
