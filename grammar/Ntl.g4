@@ -1,4 +1,186 @@
+// The grammar of `.ntl` (docs/language.md).
+//
+// How it is driven (nautc/parse/): the parse stage lexes the whole file with NtlLexer, then a
+// token pre-scan hides newlines inside ( ) and [ ], checks bracket balance and nesting depth, and
+// cuts the file into top-level statements; each statement is parsed on its own with the `chunk`
+// rule. The lexer never fails (unknown characters, unterminated strings and comments, malformed
+// numbers are tokens of their own that the pre-scan reports). Fixed words that are not keywords
+// (lattice, file, snapshot, gid, antisymmetric, scalar/vector/matrix, output formats, `t` in
+// `run until t >= E`, `cell` in `within cell`, `i`/`j` in subscripts, domain keys, lattice
+// argument names) are parsed as ID and checked by the AST builder.
 grammar Ntl;
-// placeholder, replaced by the parse stage owner
-file_ : EOF ;
-WS : [ \t\r\n]+ -> skip ;
+
+// ---------------------------------------------------------------- statements
+
+/// One top-level statement, as cut out by the pre-scan (EOF is its terminator).
+chunk : statement EOF ;
+
+statement
+  : dimensionsStmt
+  | useStmt
+  | seedStmt
+  | globalStmt
+  | fieldStmt
+  | domainStmt
+  | particlesStmt
+  | fnStmt
+  | pairStmt
+  | stepStmt
+  | runStmt
+  | outputStmt
+  ;
+
+dimensionsStmt : DIMENSIONS NUMBER ;
+useStmt        : USE ID ;
+seedStmt       : SEED expr ;
+globalStmt     : kind=(CONST | PARAM | VAR) binding (',' binding)* ;
+binding        : ID '=' expr ;
+fieldStmt      : FIELD name=ID (':' shape=ID)? '=' expr (flag=ID)? ;
+
+domainStmt     : DOMAIN '{' (sep | domainEntry | domainJunk)* '}' ;
+domainEntry    : ID '=' expr ;
+domainJunk     : (~(ID | NL | ';' | '{' | '}') | braceGroup) junkRest ;
+
+particlesStmt  : PARTICLES name=ID '=' source=ID '(' sourceArgs? ')' (gid=ID '=' expr)? ;
+sourceArgs     : STRING | namedArg (',' namedArg)* ;
+namedArg       : ID '=' expr ;
+
+fnStmt         : FN ID '(' idList? ')' '=' expr ;
+idList         : ID (',' ID)* ;
+
+pairStmt
+  : PAIR name=ID '(' idList? ')' ':' shape=ID WITHIN (ALL | within=expr) (INCLUDING SELF)?
+    '{' (sep | pairItem)* '}' (PLUS plus=expr)?
+  ;
+pairItem
+  : LET ID '=' expr   # pairLet
+  | SUM expr          # pairSum
+  | pairJunk          # pairOther
+  ;
+pairJunk       : (~(LET | SUM | NL | ';' | '{' | '}') | braceGroup) junkRest ;
+
+stepStmt       : STEP '{' (sep | equation | stepJunk)* '}' ;
+equation       : first=ID (':' second=ID)? '=' rhs=expr (WHERE cond=expr)? ;
+stepJunk       : (~(ID | NL | ';' | '{' | '}') | braceGroup) junkRest ;
+
+runStmt        : RUN (UNTIL ID '>=' expr | FOR expr STEPS) ;
+outputStmt     : OUTPUT EVERY expr (AS format=ID)? (FIELDS idList)? ;
+
+sep : NL | ';' ;
+
+/// The rest of a line that cannot start an item of a block (`*Junk` above); the builder reports
+/// it. Braces inside it must balance.
+junkRest : (~(NL | ';' | '{' | '}') | braceGroup)* ;
+braceGroup : '{' (~('{' | '}') | braceGroup)* '}' ;
+
+// ---------------------------------------------------------------- expressions
+
+/// Lowest precedence last: c ? a : b, or, and, not, comparisons, + -, * /, unary -, ^, postfix.
+expr
+  : postfix                                                  # atomExpr
+  | <assoc=right> lhs=expr op='^' rhs=expr                   # binaryExpr
+  | op='-' operand=expr                                      # unaryExpr
+  | lhs=expr op=('*' | '/') rhs=expr                         # binaryExpr
+  | lhs=expr op=('+' | '-') rhs=expr                         # binaryExpr
+  | lhs=expr op=('<' | '<=' | '>' | '>=' | '==' | '!=') rhs=expr  # binaryExpr
+  | op=NOT operand=expr                                      # unaryExpr
+  | lhs=expr op=AND rhs=expr                                 # binaryExpr
+  | lhs=expr op=OR rhs=expr                                  # binaryExpr
+  | <assoc=right> cond=expr '?' then=expr ':' otherwise=expr # conditionalExpr
+  ;
+
+postfix : primary postfixOp* ;
+postfixOp
+  : '.' ID                  # memberOp
+  | '(' (expr (',' expr)*)? ')'  # callOp
+  | '[' expr ']'            # subscriptOp
+  ;
+
+primary
+  : NUMBER                          # numberLit
+  | (TRUE | FALSE)                  # boolLit
+  | (ID | SUM)                      # nameRef
+  | '(' expr ')'                    # parenExpr
+  | '[' expr (',' expr)* ']'        # vectorLit
+  ;
+
+// ---------------------------------------------------------------- lexer
+
+DIMENSIONS : 'dimensions' ;
+USE        : 'use' ;
+SEED       : 'seed' ;
+CONST      : 'const' ;
+PARAM      : 'param' ;
+VAR        : 'var' ;
+FIELD      : 'field' ;
+DOMAIN     : 'domain' ;
+PARTICLES  : 'particles' ;
+FN         : 'fn' ;
+PAIR       : 'pair' ;
+STEP       : 'step' ;
+RUN        : 'run' ;
+OUTPUT     : 'output' ;
+LET        : 'let' ;
+SUM        : 'sum' ;
+WITHIN     : 'within' ;
+INCLUDING  : 'including' ;
+SELF       : 'self' ;
+PLUS       : 'plus' ;
+WHERE      : 'where' ;
+UNTIL      : 'until' ;
+EVERY      : 'every' ;
+AS         : 'as' ;
+FIELDS     : 'fields' ;
+AND        : 'and' ;
+OR         : 'or' ;
+NOT        : 'not' ;
+TRUE       : 'true' ;
+FALSE      : 'false' ;
+FOR        : 'for' ;
+STEPS      : 'steps' ;
+ALL        : 'all' ;
+
+ID : [A-Za-z_] [A-Za-z0-9_]* ;
+
+NUMBER : DIGITS ('.' DIGITS?)? EXPONENT? | '.' DIGITS EXPONENT? ;
+/// A number whose exponent has no digits (`1e`, `2.5E+`): reported by the pre-scan.
+BAD_NUMBER : (DIGITS ('.' DIGITS?)? | '.' DIGITS) [eE] [+-]? ;
+fragment DIGITS : [0-9]+ ;
+fragment EXPONENT : [eE] [+-]? DIGITS ;
+
+STRING : '"' (~["\\\r\n] | '\\' ~[\r\n])* '"' ;
+UNTERMINATED_STRING : '"' (~["\\\r\n] | '\\' ~[\r\n])* '\\'? ;
+
+LINE_COMMENT : '//' ~[\r\n]* -> channel(HIDDEN) ;
+BLOCK_COMMENT : '/*' .*? '*/' -> channel(HIDDEN) ;
+UNTERMINATED_COMMENT : '/*' .*? EOF ;
+
+NL : '\r'? '\n' | '\r' ;
+WS : [ \t\f]+ -> skip ;
+
+LE : '<=' ;
+GE : '>=' ;
+EQ : '==' ;
+NE : '!=' ;
+LT : '<' ;
+GT : '>' ;
+ADD : '+' ;
+SUB : '-' ;
+MUL : '*' ;
+DIV : '/' ;
+POW : '^' ;
+QUESTION : '?' ;
+COLON : ':' ;
+ASSIGN : '=' ;
+COMMA : ',' ;
+DOT : '.' ;
+SEMI : ';' ;
+LPAREN : '(' ;
+RPAREN : ')' ;
+LBRACK : '[' ;
+RBRACK : ']' ;
+LBRACE : '{' ;
+RBRACE : '}' ;
+
+/// Any other character (reported by the pre-scan, then dropped).
+ERROR_CHAR : . ;

@@ -168,7 +168,7 @@ enum class WithinKind : std::uint8_t { expr, cell, all };
 struct PairDecl {
   Ident name;
   std::vector<Ident> params;
-  Shape result = Shape::scalar;
+  Shape result = Shape::unknown;  ///< as declared; unknown: inferred per call from the summand
   SourceRange result_range;
   WithinKind within_kind = WithinKind::cell;
   ExprPtr within;  ///< when within_kind == expr

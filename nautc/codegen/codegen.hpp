@@ -1,0 +1,44 @@
+#pragma once
+/// Code generation: the loop IR of a checked case → one C++ translation unit against the
+/// runtime (runtime/API.md, tests/runtime/hand_case.cpp).
+///
+/// Needs: a LoopProgram from naut::lower_program (no errors) and the SourceManager holding the
+/// case's files (for `#line`).
+/// Guarantees: the text is deterministic and clang-format-like readable, in one fixed skeleton:
+/// banner, includes, constants, the Case struct (Fields as structure of arrays, Globals, info,
+/// create, step, output_interval) and `main` calling `nrt::run<Case>`. Every name from the case
+/// is prefixed (`f_` field, `g_` var/param, `c_` const, `l_` let, `h_` history) so it cannot
+/// collide with C++ or the runtime; every string from the case is an escaped C++ literal. Hot
+/// loops make no virtual calls, std::function calls or heap allocations. Each equation's written
+/// values are checked for NaN/Inf (a mask OR-ed in the loop); a failure names the equation,
+/// field and particle. With `line_directives`, a `#line N "FILE"` precedes each equation's code.
+#include <string>
+
+#include "diag/source.hpp"
+#include "lower/ir.hpp"
+
+namespace naut {
+
+struct CodegenOptions {
+  std::string case_name = "case";  ///< the case's name (file stem) as the runtime shows it
+  std::string source_name;         ///< the banner's file name (default: case_name + ".ntl")
+  std::string source_dir = ".";    ///< base of the case's relative file paths at run time
+  bool line_directives = true;
+};
+
+std::string generate_cpp(const lower::LoopProgram& program, const SourceManager& sources,
+                         const CodegenOptions& opts);
+
+namespace codegen {
+/// `s` as a C++ string literal (quotes, backslashes, control and non-ASCII bytes escaped; `?`
+/// escaped to defeat trigraphs): safe for any bytes.
+std::string cpp_string(std::string_view s);
+/// The C++ identifier for a case symbol: prefix + name, with '.' (module) spelled "__" and any
+/// other byte outside [A-Za-z0-9_] hex-escaped, so distinct names stay distinct.
+std::string mangle(std::string_view prefix, std::string_view name);
+/// A double as a C++ literal that reads back exactly (hex float for non-representable decimals
+/// is avoided: shortest round-trip decimal, with a ".0" when integral; inf/nan spelled out).
+std::string cpp_double(double v);
+}  // namespace codegen
+
+}  // namespace naut

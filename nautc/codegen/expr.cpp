@@ -1,0 +1,318 @@
+#include "codegen/expr.hpp"
+
+#include <fmt/format.h>
+
+#include <cassert>
+#include <cmath>
+#include <set>
+
+#include "codegen/codegen.hpp"
+#include "lower/walk.hpp"
+
+namespace naut::codegen {
+
+using ast::Call;
+using ast::CallKind;
+using ast::Expr;
+using ast::SymbolKind;
+using Where = ExprContext::Where;
+
+namespace {
+
+std::string builtin_name(const Call& c) { return c.builtin.empty() ? c.callee : c.builtin; }
+
+std::string literal(double v) {
+  std::string s = cpp_double(v);
+  return v < 0 || std::signbit(v) ? "(" + s + ")" : s;
+}
+
+const std::set<std::string>& plain_functions() {
+  static const std::set<std::string> names = {
+      "abs",   "sqrt",   "cbrt",      "exp",   "log",   "log10",     "sin",  "cos",   "tan",
+      "asin",  "acos",   "atan",      "sinh",  "cosh",  "tanh",      "floor", "ceil", "round",
+      "sign",  "atan2",  "pow",       "min",   "max",   "clamp",     "mod",  "dot",   "cross",
+      "perp",  "norm",   "normalize", "outer", "emul",  "ediv",      "transpose",     "trace",
+      "det",   "inverse"};
+  return names;
+}
+
+}  // namespace
+
+ExprEmitter::ExprEmitter(const lower::LoopProgram& lp) : lp_(lp), p_(*lp.program) {}
+
+// ---------------------------------------------------------------- names
+
+std::string ExprEmitter::value_type(const Type& t) const {
+  switch (t.shape) {
+    case Shape::vector: return "V";
+    case Shape::matrix: return "M";
+    case Shape::boolean: return "bool";
+    default: return "double";
+  }
+}
+
+std::string ExprEmitter::field_array(int s) const {
+  const std::string& n = p_.symbols[s].name;
+  if (p_.symbols[s].kind == SymbolKind::builtin && (n == "r" || n == "id" || n == "gid"))
+    return "P." + n;
+  return "P." + mangle("f_", n);
+}
+
+std::string ExprEmitter::history(int s) const {
+  const bool field = p_.symbols[s].kind == SymbolKind::field || s == lp_.r_symbol;
+  return (field ? "P." : "G.") + mangle("h_", p_.symbols[s].name);
+}
+
+std::string ExprEmitter::global(int s) const {
+  if (p_.symbols[s].name == "dt") return "G.dt";
+  return "G." + mangle("g_", p_.symbols[s].name);
+}
+
+std::string ExprEmitter::constant(int s) const { return mangle("c_", p_.symbols[s].name); }
+std::string ExprEmitter::let(int s) const { return mangle("l_", p_.symbols[s].name); }
+std::string ExprEmitter::buffer(int s) const { return "S." + mangle("b_", p_.symbols[s].name); }
+
+std::string ExprEmitter::const_value(const ast::ConstValue& v) const {
+  const int d = v.type.dim;
+  if (v.type.shape == Shape::boolean) return v.v[0] != 0 ? "true" : "false";
+  if (v.type.shape == Shape::vector) {
+    std::string s = "V{{";
+    for (int k = 0; k < d; ++k) s += (k ? ", " : "") + cpp_double(v.v[k]);
+    return s + "}}";
+  }
+  if (v.type.shape == Shape::matrix) {
+    std::string s = "M{{";
+    for (int r = 0; r < d; ++r) {
+      s += r ? ", {" : "{";
+      for (int c = 0; c < d; ++c) s += (c ? ", " : "") + cpp_double(v.v[r * d + c]);
+      s += "}";
+    }
+    return s + "}}";
+  }
+  return literal(v.v[0]);
+}
+
+std::string ExprEmitter::kernel_struct(int id) {
+  static const char* const families[] = {"quadratic", "cubic",    "wendland_c2", "wendland_c4",
+                                         "quintic",   "gaussian", "tophat",      "cone"};
+  const int family = id / 4, dim = id % 4;
+  assert(family >= 0 && family < 8 && dim >= 1 && "internal compiler error: bad kernel id");
+  return fmt::format("nrt::kernels::{}<{}>", families[family], dim);
+}
+
+// ---------------------------------------------------------------- leaves
+
+std::string ExprEmitter::particle_value(int s, const char* index, const ExprContext& ctx) const {
+  if (index[0] == 'i' && ctx.current) {
+    auto it = ctx.current->find(s);
+    if (it != ctx.current->end()) return it->second;
+  }
+  const std::string& n = p_.symbols[s].name;
+  const std::string a = field_array(s) + "[" + index + "]";
+  if (p_.symbols[s].kind == SymbolKind::builtin && (n == "id" || n == "gid"))
+    return "static_cast<double>(" + a + ")";
+  return a;
+}
+
+std::string ExprEmitter::name_ref(int s, const std::string& spelled,
+                                  const ExprContext& ctx) const {
+  assert(s >= 0 && "internal compiler error: unresolved name in codegen");
+  const ast::Symbol& sym = p_.symbols[s];
+  switch (sym.kind) {
+    case SymbolKind::field: return particle_value(s, "i", ctx);
+    case SymbolKind::var:
+      if (sym.name == "dt") return ctx.user_dt ? "G.dt" : "s.dt";
+      return global(s);
+    case SymbolKind::param: return global(s);
+    case SymbolKind::const_: return constant(s);
+    case SymbolKind::let: return let(s);
+    case SymbolKind::kernel: return std::to_string(static_cast<int>(sym.value->scalar()));
+    default: break;
+  }
+  const std::string& n = sym.name;
+  if (n == "r" || n == "id" || n == "gid") return particle_value(s, "i", ctx);
+  if (n == "t") return "s.t";
+  if (n == "dt") return ctx.user_dt ? "G.dt" : "s.dt";
+  if (n == "pi") return cpp_double(3.14159265358979323846);
+  if (n == "e_x" || n == "e_y" || n == "e_z") return fmt::format("V::unit({})", n[2] - 'x');
+  if (n == "r_ij" || n == "d_ij" || n == "n_ij") return n;
+  if (sym.value) return const_value(*sym.value);
+  assert(false && "internal compiler error: a built-in name codegen does not know");
+  return spelled;
+}
+
+int ExprEmitter::int_arg(const Expr& e) const {
+  if (const auto* n = std::get_if<ast::NumberLit>(&e.node)) return static_cast<int>(n->value);
+  int s = lower::symbol_of(p_, e);
+  if (s >= 0 && p_.symbols[s].value) return static_cast<int>(p_.symbols[s].value->scalar());
+  if (const auto* u = std::get_if<ast::Unary>(&e.node); u && u->op == ast::UnaryOp::neg)
+    return -int_arg(*u->operand);
+  assert(false && "internal compiler error: expected a constant integer");
+  return 0;
+}
+
+// ---------------------------------------------------------------- operators
+
+std::string ExprEmitter::emit_as(const Expr& e, const Type& target, const ExprContext& ctx) const {
+  std::string s = emit(e, ctx);
+  if (e.type.shape == Shape::scalar && target.shape == Shape::vector) return "V::splat(" + s + ")";
+  if (e.type.shape == Shape::scalar && target.shape == Shape::matrix) return "M::splat(" + s + ")";
+  return s;
+}
+
+std::string ExprEmitter::binary(const ast::Binary& b, const ExprContext& ctx) const {
+  using ast::BinaryOp;
+  const std::string l = emit(*b.lhs, ctx);
+  if (b.op == BinaryOp::pow) {
+    // A small constant integer exponent is repeated multiplication (exact, fast).
+    const Expr& x = *b.rhs;
+    double v = 0;
+    bool known = false;
+    if (const auto* n = std::get_if<ast::NumberLit>(&x.node)) known = true, v = n->value;
+    int s = lower::symbol_of(p_, x);
+    if (!known && s >= 0 && p_.symbols[s].kind == SymbolKind::const_ && p_.symbols[s].value)
+      known = true, v = p_.symbols[s].value->scalar();
+    if (known && v == std::floor(v) && std::fabs(v) <= 16)
+      return fmt::format("nrt::ipow({}, {})", l, static_cast<int>(v));
+    return fmt::format("nrt::pow({}, {})", l, emit(x, ctx));
+  }
+  static const char* const ops[] = {"+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=",
+                                    "&&", "||"};
+  return fmt::format("({} {} {})", l, ops[static_cast<int>(b.op)], emit(*b.rhs, ctx));
+}
+
+std::string ExprEmitter::vector_lit(const Expr& e, const ast::VectorLit& v,
+                                    const ExprContext& ctx) const {
+  std::string s = e.type.shape == Shape::matrix ? "M{{" : "V{{";
+  for (std::size_t k = 0; k < v.elems.size(); ++k) {
+    if (k) s += ", ";
+    const Expr& el = *v.elems[k];
+    if (const auto* row = std::get_if<ast::VectorLit>(&el.node); row && e.type.shape == Shape::matrix) {
+      s += "{";
+      for (std::size_t c = 0; c < row->elems.size(); ++c)
+        s += (c ? ", " : "") + emit(*row->elems[c], ctx);
+      s += "}";
+    } else {
+      s += emit(el, ctx);
+    }
+  }
+  return s + "}}";
+}
+
+std::string ExprEmitter::emit(const Expr& e, const ExprContext& ctx) const {
+  using namespace ast;
+  if (const auto* n = std::get_if<NumberLit>(&e.node)) return literal(n->value);
+  if (const auto* b = std::get_if<BoolLit>(&e.node)) return b->value ? "true" : "false";
+  if (const auto* n = std::get_if<NameRef>(&e.node)) return name_ref(lower::symbol_of(p_, e), n->name, ctx);
+  if (const auto* pr = std::get_if<PairRef>(&e.node)) {
+    const int s = lower::symbol_of(p_, e);
+    if (!lower::is_particle_symbol(p_, s)) return name_ref(s, pr->name, ctx);
+    return particle_value(s, pr->side == Side::j ? "j" : "i", ctx);
+  }
+  if (const auto* m = std::get_if<Member>(&e.node)) {
+    if (lower::is_qualified_name(p_, e)) return name_ref(lower::symbol_of(p_, e), m->member, ctx);
+    const int k = m->member == "x" ? 0 : m->member == "y" ? 1 : 2;
+    return fmt::format("{}[{}]", emit(*m->base, ctx), k);
+  }
+  if (const auto* u = std::get_if<Unary>(&e.node))
+    return (u->op == UnaryOp::neg ? "(-" : "(!") + emit(*u->operand, ctx) + ")";
+  if (const auto* b = std::get_if<Binary>(&e.node)) return binary(*b, ctx);
+  if (const auto* c = std::get_if<Conditional>(&e.node))
+    return fmt::format("({} ? {} : {})", emit(*c->cond, ctx), emit_as(*c->then_expr, e.type, ctx),
+                       emit_as(*c->else_expr, e.type, ctx));
+  if (const auto* c = std::get_if<Call>(&e.node)) return call(e, *c, ctx);
+  if (const auto* v = std::get_if<VectorLit>(&e.node)) return vector_lit(e, *v, ctx);
+  assert(false && "internal compiler error: unknown expression");
+  return "0";
+}
+
+// ---------------------------------------------------------------- calls
+
+std::string ExprEmitter::args(const Call& c, const ExprContext& ctx) const {
+  std::string s;
+  for (std::size_t k = 0; k < c.args.size(); ++k) s += (k ? ", " : "") + emit(*c.args[k], ctx);
+  return s;
+}
+
+std::string ExprEmitter::call(const Expr& e, const Call& c, const ExprContext& ctx) const {
+  switch (c.kind) {
+    case CallKind::function:
+      assert(c.expansion && "internal compiler error: fn call without expansion");
+      return emit_as(*c.expansion, e.type, ctx);
+    case CallKind::pair: return pair_call(c, ctx);
+    case CallKind::reduction: return reduction_call(c, ctx);
+    default: return builtin(e, c, ctx);
+  }
+}
+
+std::string ExprEmitter::builtin(const Expr& e, const Call& c, const ExprContext& ctx) const {
+  const std::string b = builtin_name(c);
+  if (plain_functions().count(b)) return fmt::format("nrt::{}({})", b, args(c, ctx));
+  if (b == "identity") return "M::identity()";
+  if (b == "if")
+    return fmt::format("({} ? {} : {})", emit(*c.args[0], ctx), emit_as(*c.args[1], e.type, ctx),
+                       emit_as(*c.args[2], e.type, ctx));
+  if (b == "elem" && c.args[0]->type.shape == Shape::vector)
+    return fmt::format("{}[{}]", emit(*c.args[0], ctx), int_arg(*c.args[1]));
+  if (b == "elem")
+    return fmt::format("{}({}, {})", emit(*c.args[0], ctx), int_arg(*c.args[1]),
+                       int_arg(*c.args[2]));
+  if (b == "rand") {
+    auto it = lp_.rand_sites.find(&c);
+    assert(it != lp_.rand_sites.end() && "internal compiler error: unnumbered rand");
+    const std::string id = ctx.where == Where::global ? "0" : "P.id[i]";
+    return fmt::format("s.rand({}, {}, {}, {})", id, it->second, emit(*c.args[0], ctx),
+                       emit(*c.args[1], ctx));
+  }
+  if (b == "kernel" || b == "kernel_deriv") return kernel_call(b, c, ctx);
+  return integrator(b, c, ctx);
+}
+
+std::string ExprEmitter::integrator(const std::string& b, const Call& c,
+                                    const ExprContext& ctx) const {
+  auto arg = [&](std::size_t k) { return emit(*c.args.at(k), ctx); };
+  auto hist = [&](std::size_t k) {
+    const int s = lower::symbol_of(p_, *c.args.at(k));
+    return lower::is_particle_symbol(p_, s) ? history(s) + "[i]" : history(s);
+  };
+  if (b == "euler" || b == "predictor")
+    return fmt::format("nrt::{}({}, {}, {})", b, arg(0), arg(1), arg(2));
+  if (b == "corrector") return fmt::format("nrt::corrector({}, {}, {})", hist(0), arg(1), arg(2));
+  if (b == "verlet_r")
+    return fmt::format("nrt::verlet_r({}, {}, {}, {})", arg(0), arg(1), arg(2), arg(3));
+  if (b == "verlet_v")
+    return fmt::format("nrt::verlet_v({}, {}, {}, {})", arg(0), arg(1), hist(1), arg(2));
+  assert(false && "internal compiler error: a built-in function codegen does not know");
+  return "0";
+}
+
+std::string ExprEmitter::kernel_call(const std::string& b, const Call& c,
+                                     const ExprContext& ctx) const {
+  const int id = int_arg(*c.args.at(0));
+  return fmt::format("{}::{}({}, {})", kernel_struct(id), b == "kernel" ? "w" : "dw",
+                     emit(*c.args.at(1), ctx), emit(*c.args.at(2), ctx));
+}
+
+std::string ExprEmitter::pair_call(const Call& c, const ExprContext& ctx) const {
+  auto it = lp_.sums.find(&c);
+  assert(it != lp_.sums.end() && "internal compiler error: pair call not lowered");
+  std::string s = it->second.stored ? sum_array(it->second.id) + "[i]" : sum_local(it->second.id);
+  const ast::PairInstance& inst = p_.pair_instances.at(c.instance);
+  if (!inst.plus) return s;
+  ExprContext at_i = ctx;
+  at_i.where = Where::particle;
+  return fmt::format("({} + {})", s, emit_as(*inst.plus, inst.result, at_i));
+}
+
+std::string ExprEmitter::reduction_call(const Call& c, const ExprContext& ctx) const {
+  auto it = lp_.reductions.find(&c);
+  if (it != lp_.reductions.end()) return reduction(it->second);
+  assert(ctx.inline_reductions && "internal compiler error: reduction not lowered");
+  ExprContext inner;
+  inner.where = Where::particle;
+  inner.user_dt = ctx.user_dt;
+  return fmt::format("nrt::reduce_{}(s.n, [&](int i) {{ return {}; }})", builtin_name(c),
+                     emit(*c.args.at(0), inner));
+}
+
+}  // namespace naut::codegen

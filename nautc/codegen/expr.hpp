@@ -1,0 +1,80 @@
+#pragma once
+/// Expressions of a checked case as C++ (internal to codegen).
+///
+/// Needs: the LoopProgram (hoisted pair sums, reductions, rand sites) and a context saying where
+/// the expression is evaluated. Guarantees: every case name is mangled (codegen::mangle), shapes
+/// follow the sema types (a scalar assigned to a vector or matrix is splat), and nothing in the
+/// output allocates or calls through a pointer.
+#include <map>
+#include <string>
+
+#include "lower/ir.hpp"
+
+namespace naut::codegen {
+
+/// Where an expression is evaluated.
+struct ExprContext {
+  enum class Where { global, particle, pair };
+  Where where = Where::global;
+  /// Field symbol → C++ lvalue of its current value at i when it is not `P.f_x[i]` (a buffered
+  /// write earlier in the same loop).
+  const std::map<int, std::string>* current = nullptr;
+  bool user_dt = false;            ///< `dt` reads the user's dt (G.dt), not this step's (s.dt)
+  bool inline_reductions = false;  ///< reductions not hoisted by lowering are computed in place
+  bool setup = false;              ///< in Case::init: params read through s.param
+};
+
+class ExprEmitter {
+ public:
+  explicit ExprEmitter(const lower::LoopProgram& lp);
+
+  std::string emit(const ast::Expr& e, const ExprContext& ctx) const;
+  /// `e` converted to `target` (scalar → vector/matrix splat).
+  std::string emit_as(const ast::Expr& e, const Type& target, const ExprContext& ctx) const;
+
+  /// The current value of a per-particle symbol at i (honours ExprContext::current).
+  std::string at_i(int symbol, const ExprContext& ctx) const {
+    return particle_value(symbol, "i", ctx);
+  }
+
+  // ---- names
+  std::string value_type(const Type& t) const;  ///< double, V, M, bool
+  std::string field_array(int symbol) const;    ///< P.f_x, P.r, P.id, P.gid
+  std::string history(int symbol) const;        ///< P.h_x or G.h_x
+  std::string global(int symbol) const;         ///< G.g_x or G.dt
+  std::string constant(int symbol) const;       ///< c_x
+  std::string let(int symbol) const;            ///< l_x
+  std::string sum_local(int id) const { return numbered("s", id); }
+  std::string sum_array(int id) const { return numbered("S.s", id); }
+  std::string buffer(int symbol) const;         ///< S.b_x
+  std::string reduction(int id) const { return numbered("red", id); }
+  /// prefix followed by the number (e.g. "s3").
+  static std::string numbered(const char* prefix, int id) {
+    std::string s(prefix);
+    s += std::to_string(id);
+    return s;
+  }
+  /// A folded constant value as a C++ literal of its shape.
+  std::string const_value(const ast::ConstValue& v) const;
+  /// The kernel struct for a kernel id ("nrt::kernels::cubic<3>").
+  static std::string kernel_struct(int id);
+
+ private:
+  std::string name_ref(int symbol, const std::string& spelled, const ExprContext& ctx) const;
+  std::string particle_value(int symbol, const char* index, const ExprContext& ctx) const;
+  std::string call(const ast::Expr& e, const ast::Call& c, const ExprContext& ctx) const;
+  std::string builtin(const ast::Expr& e, const ast::Call& c, const ExprContext& ctx) const;
+  std::string integrator(const std::string& b, const ast::Call& c, const ExprContext& ctx) const;
+  std::string kernel_call(const std::string& b, const ast::Call& c, const ExprContext& ctx) const;
+  std::string pair_call(const ast::Call& c, const ExprContext& ctx) const;
+  std::string reduction_call(const ast::Call& c, const ExprContext& ctx) const;
+  std::string binary(const ast::Binary& b, const ExprContext& ctx) const;
+  std::string vector_lit(const ast::Expr& e, const ast::VectorLit& v, const ExprContext& ctx) const;
+  std::string args(const ast::Call& c, const ExprContext& ctx) const;
+  int int_arg(const ast::Expr& e) const;
+
+  const lower::LoopProgram& lp_;
+  const ast::Program& p_;
+};
+
+}  // namespace naut::codegen

@@ -1,0 +1,39 @@
+#pragma once
+/// Shared state of one code generation run (internal to codegen): the writer, the expression
+/// emitter and helpers for comments and #line directives.
+#include <string>
+
+#include "codegen/codegen.hpp"
+#include "codegen/expr.hpp"
+#include "codegen/writer.hpp"
+
+namespace naut::codegen {
+
+struct Gen {
+  Gen(const lower::LoopProgram& l, const SourceManager& s, const CodegenOptions& o)
+      : lp(l), p(*l.program), sm(s), opt(o), ex(l) {}
+
+  const lower::LoopProgram& lp;
+  const ast::Program& p;
+  const SourceManager& sm;
+  const CodegenOptions& opt;
+  ExprEmitter ex;
+  Writer w;
+
+  /// `#line N "file"` for a source range (nothing when disabled or the range is unknown).
+  void line_directive(const SourceRange& r);
+  /// The first line of the source text at `r`, as a safe comment body ("" if unknown).
+  std::string source_comment(const SourceRange& r) const;
+  std::string file_name(std::uint32_t file) const;
+  /// How run-time messages name an equation: "equation 'contact' (case.ntl:21)" or
+  /// "the equation at case.ntl:22".
+  std::string message_label(const lower::Assign& a) const;
+  bool has_scratch() const;
+};
+
+/// Writes `nrt::Status Case::step(nrt::State<Case>& s) { … }` (step.cpp).
+void emit_step(Gen& g);
+/// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.
+void emit_scratch(Gen& g);
+
+}  // namespace naut::codegen

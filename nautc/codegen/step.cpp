@@ -1,0 +1,324 @@
+// Case::step: the stages of the loop IR as plain OpenMP loops (runtime/API.md "Neighbours").
+#include <fmt/format.h>
+
+#include <cassert>
+#include <map>
+#include <set>
+
+#include "codegen/gen.hpp"
+#include "lower/walk.hpp"
+
+namespace naut::codegen {
+
+using lower::Assign;
+using lower::Loop;
+using lower::LoopKind;
+using lower::TargetKind;
+using Where = ExprContext::Where;
+
+namespace {
+
+bool uses_name(const ast::Program& p, const ast::Expr& e, const char* name) {
+  if (const auto* n = std::get_if<ast::NameRef>(&e.node); n && n->name == name) return true;
+  bool found = false;
+  lower::for_each_child(e, [&](const ast::Expr& c) { found = found || uses_name(p, c, name); });
+  return found;
+}
+
+bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const char* name) {
+  if (inst.sum && uses_name(p, *inst.sum, name)) return true;
+  if (inst.within && uses_name(p, *inst.within, name)) return true;
+  for (const auto& l : inst.lets)
+    if (l.value && uses_name(p, *l.value, name)) return true;
+  return false;
+}
+
+std::string zero_of(const Gen& g, const Type& t) {
+  return t.shape == Shape::scalar ? "0.0" : g.ex.value_type(t) + "{}";
+}
+
+/// min or max over the components of the domain's cell size.
+std::string cell_extreme(const Gen& g, const char* op) {
+  std::string s = "s.info().domain.cell[0]";
+  for (int a = 1; a < g.p.dimensions; ++a)
+    s = fmt::format("nrt::{}({}, s.info().domain.cell[{}])", op, s, a);
+  return s;
+}
+
+/// Emits one Loop stage.
+class LoopWriter {
+ public:
+  LoopWriter(Gen& g, const Loop& loop, int number) : g_(g), loop_(loop), number_(number) {}
+
+  void write() {
+    Writer& w = g_.w;
+    w.blank();
+    w.line(header());
+    w.open("{");
+    prologue();
+    w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
+    w.directive("#pragma omp parallel for schedule(static) reduction(| : bad)");
+    w.open("for (int i = 0; i < n; ++i) {");
+    if (!loop_.sums.empty()) sums();
+    for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
+    w.close();
+    epilogue();
+    w.close();
+  }
+
+ private:
+  const ast::PairInstance& inst(const lower::PairSum& s) const {
+    return g_.p.pair_instances.at(s.instance);
+  }
+
+  std::string header() const {
+    std::string lines;
+    for (const auto& a : loop_.body) lines += (lines.empty() ? "" : ", ") + a.label;
+    const char* kind = loop_.kind == LoopKind::plain   ? "particles"
+                       : loop_.kind == LoopKind::cells ? "neighbour pass"
+                                                       : "all-pairs pass";
+    std::string h = fmt::format("// ---- loop {} ({}", number_, kind);
+    if (!loop_.sums.empty()) h += fmt::format(", {} pair sum{}", loop_.sums.size(),
+                                              loop_.sums.size() > 1 ? "s" : "");
+    if (!lines.empty()) h += "): " + comment_text(lines);
+    else h += ")";
+    return h;
+  }
+
+  void prologue() {
+    Writer& w = g_.w;
+    if (loop_.kind == LoopKind::cells) {
+      w.line("const auto& nb = s.neighbours();");
+      for (int f : loop_.refresh)
+        w.line(fmt::format("s.refresh({}{});", g_.ex.field_array(f),
+                           g_.p.symbols[f].antisymmetric ? ", true" : ""));
+    }
+    w.line("const int n = s.n;");
+    for (const auto& s : loop_.sums)
+      if (s.stored) w.line(fmt::format("{}.resize(n);", g_.ex.sum_array(s.id)));
+    for (const auto& a : loop_.body)
+      if (a.buffered)
+        w.line(fmt::format("{}.resize({}.size());", g_.ex.buffer(a.symbol),
+                           g_.ex.field_array(a.symbol)));
+    if (!loop_.sums.empty()) radii();
+  }
+
+  /// Radii that do not depend on the pair are computed once, before the loop.
+  void radii() {
+    Writer& w = g_.w;
+    bool need_cell = false, pair_dependent = false;
+    std::vector<std::string> global;
+    for (const auto& s : loop_.sums) {
+      const auto& in = inst(s);
+      if (in.within_kind == ast::WithinKind::cell) {
+        need_cell = true;
+        global.push_back("cell_r");
+      } else if (in.within_kind == ast::WithinKind::expr && in.within) {
+        if (in.within->type.locality >= Locality::per_particle) {
+          pair_dependent = true;
+          continue;
+        }
+        ExprContext c;
+        w.line(fmt::format("const double R{} = {};", s.id, g_.ex.emit(*in.within, c)));
+        global.push_back(ExprEmitter::numbered("R", s.id));
+      } else {
+        pair_dependent = true;  // within all: no bound
+      }
+    }
+    if (need_cell) w.line("const double cell_r = " + cell_extreme(g_, "min") + ";");
+    if (loop_.kind != LoopKind::cells) return;
+    std::string reach = pair_dependent || global.empty() ? cell_extreme(g_, "max") : global[0];
+    if (!pair_dependent)
+      for (std::size_t k = 1; k < global.size(); ++k)
+        reach = fmt::format("nrt::max({}, {})", reach, global[k]);
+    w.line("const double reach = " + reach + ";");
+    w.line("const double reach2 = reach * reach;");
+  }
+
+  void sums() {
+    Writer& w = g_.w;
+    bool need_n = false;
+    for (const auto& s : loop_.sums) {
+      w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
+                         zero_of(g_, s.type)));
+      need_n = need_n || instance_uses(g_.p, inst(s), "n_ij");
+    }
+    if (loop_.kind == LoopKind::cells) {
+      w.line("const int ci = nb.cell_of(i);");
+      w.open("for (int o = 0; o < nb.stencil_size(); ++o) {");
+      w.line("const int c = ci + nb.stencil(o);");
+      w.open("for (int j = nb.cell_begin(c), e = nb.cell_end(c); j < e; ++j) {");
+    } else {
+      w.open("for (int j = 0; j < n; ++j) {");
+    }
+    w.line("const V r_ij = P.r[j] - P.r[i];");
+    w.line("const double d2 = nrt::dot(r_ij, r_ij);");
+    if (loop_.kind == LoopKind::cells) w.line("if (!(d2 < reach2)) continue;");
+    w.line("const double d_ij = std::sqrt(d2);");
+    if (need_n) w.line("const V n_ij = d_ij > 0.0 ? r_ij / d_ij : V{};");
+    for (const auto& s : loop_.sums) sum_body(s);
+    w.close();
+    if (loop_.kind == LoopKind::cells) w.close();
+    for (const auto& s : loop_.sums)
+      if (s.stored) w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
+  }
+
+  void sum_body(const lower::PairSum& s) {
+    Writer& w = g_.w;
+    const auto& in = inst(s);
+    ExprContext c;
+    c.where = Where::pair;
+    std::string cond;
+    if (in.within_kind == ast::WithinKind::all) cond = "j != i";
+    else if (in.within_kind == ast::WithinKind::cell) cond = "d_ij > 0.0 && d_ij < cell_r";
+    else if (in.within->type.locality >= Locality::per_particle)
+      cond = "d_ij > 0.0 && d_ij < " + g_.ex.emit(*in.within, c);
+    else cond = fmt::format("d_ij > 0.0 && d_ij < R{}", s.id);
+    if (in.including_self) cond = in.within_kind == ast::WithinKind::all ? "true"
+                                                                         : "j == i || (" + cond + ")";
+    g_.line_directive(in.sum ? in.sum->range : SourceRange{});
+    const std::string name = in.call ? in.call->callee : "pair";
+    w.open(fmt::format("if ({}) {{  // {}", cond, comment_text(name)));
+    for (const auto& l : in.lets) {
+      const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
+      w.line(fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
+                         g_.ex.emit_as(*l.value, sym.type, c)));
+    }
+    w.line(fmt::format("{} += {};", g_.ex.sum_local(s.id), g_.ex.emit_as(*in.sum, s.type, c)));
+    w.close();
+  }
+
+  std::string target_array(const Assign& a) const {
+    return a.buffered ? g_.ex.buffer(a.symbol) : g_.ex.field_array(a.symbol);
+  }
+
+  void tail(const Assign& a, std::size_t k) {
+    Writer& w = g_.w;
+    ExprContext c;
+    c.where = Where::particle;
+    c.current = &current_;
+    const ast::Equation& eq = *a.eq;
+    g_.line_directive(eq.range);
+    w.open("{  // " + g_.source_comment(eq.range));
+    const std::string old = g_.ex.at_i(a.symbol, c);
+    const std::string target = target_array(a) + "[i]";
+    if (a.buffered && eq.where) w.line(fmt::format("{} = {};", target, old));
+    if (eq.where) w.open(fmt::format("if ({}) {{", g_.ex.emit(*eq.where, c)));
+    w.line(fmt::format("const {} v = {};", g_.ex.value_type(a.type),
+                       g_.ex.emit_as(*eq.rhs, a.type, c)));
+    w.line(fmt::format("bad |= nrt::is_finite(v) ? 0u : {:#x}u;", 1u << k));
+    if (a.history) w.line(fmt::format("{}[i] = {};", g_.ex.history(a.symbol), old));
+    w.line(target + " = v;");
+    if (eq.where) w.close();
+    w.close();
+    if (a.buffered) current_[a.symbol] = target;
+  }
+
+  void epilogue() {
+    Writer& w = g_.w;
+    std::set<int> swapped;
+    for (const auto& a : loop_.body)
+      if (a.buffered && swapped.insert(a.symbol).second)
+        w.line(fmt::format("{}.swap({});", g_.ex.field_array(a.symbol), g_.ex.buffer(a.symbol)));
+    w.open("if (bad != 0u) {");
+    for (std::size_t k = 0; k < loop_.body.size(); ++k) {
+      const Assign& a = loop_.body[k];
+      w.line(fmt::format("if ((bad & {:#x}u) != 0u && !s.finite({}, {}, {})) return nrt::Status::failed;",
+                         1u << k, g_.ex.field_array(a.symbol), cpp_string(g_.message_label(a)),
+                         cpp_string(g_.p.symbols[a.symbol].name)));
+    }
+    w.close();
+  }
+
+  Gen& g_;
+  const Loop& loop_;
+  int number_;
+  std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
+};
+
+void write_global(Gen& g, const lower::GlobalSet& gs) {
+  const Assign& a = gs.assign;
+  const ast::Equation& eq = *a.eq;
+  ExprContext c;
+  c.where = Where::global;
+  c.user_dt = a.kind == TargetKind::dt;  // `dt = dt * 1.1` grows the user's dt, not a clipped one
+  g.w.blank();
+  g.line_directive(eq.range);
+  g.w.open("{  // " + g.source_comment(eq.range));
+  if (eq.where) g.w.open(fmt::format("if ({}) {{", g.ex.emit(*eq.where, c)));
+  const std::string target = g.ex.global(a.symbol);
+  g.w.line(fmt::format("const {} v = {};", g.ex.value_type(a.type), g.ex.emit_as(*eq.rhs, a.type, c)));
+  g.w.line(fmt::format("if (!s.finite_global(v, {}, {})) return nrt::Status::failed;",
+                       cpp_string(g.message_label(a)), cpp_string(g.p.symbols[a.symbol].name)));
+  if (a.history) g.w.line(fmt::format("{} = {};", g.ex.history(a.symbol), target));
+  g.w.line(target + " = v;");
+  if (a.kind == TargetKind::dt)
+    g.w.line(fmt::format("if (!s.positive_dt({})) return nrt::Status::failed;",
+                         cpp_string(g.message_label(a))));
+  if (eq.where) g.w.close();
+  g.w.close();
+}
+
+void write_reduce(Gen& g, const lower::Reduce& r) {
+  ExprContext c;
+  c.where = Where::particle;
+  g.w.blank();
+  g.line_directive(r.call->callee_range.valid() ? r.call->callee_range : SourceRange{});
+  g.w.line(fmt::format("const {} {} = nrt::reduce_{}(s.n, [&](int i) {{ return {}; }});",
+                       g.ex.value_type(r.type), g.ex.reduction(r.id), r.op,
+                       g.ex.emit(*r.call->args.at(0), c)));
+}
+
+}  // namespace
+
+void emit_scratch(Gen& g) {
+  if (!g.has_scratch()) return;
+  g.w.blank();
+  g.w.line("// ---- the step's scratch arrays: pair sums read after their pass, write buffers");
+  g.w.open("struct Scratch {");
+  std::set<int> buffers;
+  for (const auto& st : g.lp.stages) {
+    const auto* l = std::get_if<Loop>(&st);
+    if (!l) continue;
+    for (const auto& s : l->sums)
+      if (s.stored)
+        g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
+    for (const auto& a : l->body)
+      if (a.buffered && buffers.insert(a.symbol).second)
+        g.w.line(fmt::format("std::vector<{}> {};", g.ex.value_type(a.type),
+                             g.ex.buffer(a.symbol).substr(2)));
+  }
+  g.w.close("};");
+  g.w.blank();
+  g.w.open("Scratch& scratch() {");
+  g.w.line("static Scratch S;");
+  g.w.line("return S;");
+  g.w.close();
+}
+
+void emit_step(Gen& g) {
+  g.w.blank();
+  g.w.line("// One time step: the equations in source order.");
+  g.w.open("nrt::Status Case::step(nrt::State<Case>& s) {");
+  g.w.line("auto& P = s.p;");
+  g.w.line("auto& G = s.g;");
+  g.w.line("(void)P;");
+  g.w.line("(void)G;");
+  if (g.has_scratch()) g.w.line("Scratch& S = scratch();");
+  int number = 0;
+  for (const auto& st : g.lp.stages) {
+    if (const auto* l = std::get_if<Loop>(&st)) {
+      LoopWriter(g, *l, number++).write();
+    } else if (const auto* gs = std::get_if<lower::GlobalSet>(&st)) {
+      write_global(g, *gs);
+    } else if (const auto* r = std::get_if<lower::Reduce>(&st)) {
+      write_reduce(g, *r);
+    } else {
+      g.w.line("s.moved();  // r was written: confine now; the cell list is rebuilt when next used");
+    }
+  }
+  g.w.line("return nrt::Status::ok;");
+  g.w.close();
+}
+
+}  // namespace naut::codegen

@@ -1,0 +1,34 @@
+#pragma once
+/// Building a case executable from generated C++ with the system compiler, through a cache.
+///
+/// Needs: the generated source and the installation layout (runtime headers, libnrt.a).
+/// Guarantees: the compiler is `$CXX`, else `c++`; the cache lives under cache_root() and is keyed
+/// by the source, the flags, the compiler's `--version` text and the identity of libnrt.a and of
+/// the runtime headers, so an unchanged case does not run the compiler again (the cached
+/// executable is copied). Compiler output never reaches the user: a failure is reported as
+/// `nautc: internal compiler error: the generated C++ did not compile; log saved to PATH`
+/// (exit code 3). Returns the process exit code: 0 ok, 1 user error (cannot write the output),
+/// 3 internal error.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "driver/files.hpp"
+
+namespace naut::driver {
+
+struct BuildOptions {
+  std::string opt = "3";  ///< -O level: 0 1 2 3 s fast g
+  bool native = true;     ///< -march=native
+  bool debug = false;     ///< -g (and -O0 unless an --opt was given)
+  bool opt_given = false;
+  bool verbose = false;   ///< say on stderr whether the cache hit and what ran
+};
+
+/// The compiler command (without source and output): what the cache key is made of.
+std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions& opts);
+
+int build_executable(const std::string& source, const std::string& out_path,
+                     const Layout& layout, const BuildOptions& opts, std::ostream& err);
+
+}  // namespace naut::driver

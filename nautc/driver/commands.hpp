@@ -1,0 +1,27 @@
+#pragma once
+/// The driver's subcommands, callable from tests: compile (-o / --emit-cpp / --emit-project),
+/// check and import. Each returns the process exit code (0 ok, 1 user error, 3 internal error)
+/// and writes diagnostics and reports to `err`.
+#include <iosfwd>
+#include <string>
+
+#include "driver/build.hpp"
+
+namespace naut::driver {
+
+struct CompileArgs {
+  std::string input;         ///< the .ntl case
+  std::string output;        ///< -o; empty: the case's stem when nothing else is requested
+  std::string emit_cpp;      ///< --emit-cpp FILE
+  std::string emit_project;  ///< --emit-project DIR
+  bool fusion = true;
+  bool line_directives = true;
+  BuildOptions build;
+};
+
+int compile_command(const CompileArgs& args, std::ostream& err);
+int check_command(const std::string& path, std::ostream& err);
+int import_command(const std::string& path, const std::string& out, std::ostream& out_stream,
+                   std::ostream& err);
+
+}  // namespace naut::driver

@@ -1,0 +1,182 @@
+// Syntax errors: messages in the user's words and recovery at statement boundaries.
+#include "parse/antlr_bits.hpp"
+
+namespace naut::parse_detail {
+
+using antlr4::Token;
+using L = P;
+
+namespace {
+
+bool has(const antlr4::misc::IntervalSet& e, std::size_t t) { return e.contains(t); }
+
+bool expects_expression(const antlr4::misc::IntervalSet& e) {
+  return has(e, L::NUMBER) && has(e, L::SUB) && has(e, L::LPAREN);
+}
+
+bool only_terminators(const antlr4::misc::IntervalSet& e) {
+  if (e.isEmpty()) return false;
+  for (auto v : e.toList())
+    if (auto t = static_cast<std::size_t>(v); !(t == Token::EOF || t == L::NL || t == L::SEMI || t == L::RBRACE)) return false;
+  return true;
+}
+
+std::string expected_name(antlr4::Parser* p, std::size_t t) {
+  if (t == Token::EOF) return "the end of the statement";
+  switch (t) {
+    case L::ID: return "a name";
+    case L::NUMBER: return "a number";
+    case L::STRING: return "a file name in double quotes";
+    case L::NL: return "a newline";
+    default: return p->getVocabulary().getLiteralName(t);
+  }
+}
+
+// "'a'", "'a' or 'b'", "'a', 'b' or 'c'"; empty if the set is too large to be helpful.
+std::string expected_list(antlr4::Parser* p, const antlr4::misc::IntervalSet& e) {
+  std::vector<std::string> names;
+  for (auto v : e.toList()) {
+    auto t = static_cast<std::size_t>(v);
+    if (t == Token::EPSILON) continue;
+    std::string n = expected_name(p, t);
+    if (n.empty()) return {};
+    names.push_back(n);
+  }
+  if (names.empty() || names.size() > 4) return {};
+  std::string out = names[0];
+  for (std::size_t k = 1; k < names.size(); ++k)
+    out += (k + 1 == names.size() ? " or " : ", ") + names[k];
+  return out;
+}
+
+std::string position(const Tok& t) { return std::to_string(t.line) + ":" + std::to_string(t.col); }
+
+}  // namespace
+
+std::string describe(const ParseState& s, std::size_t k) {
+  const Tok& t = s.toks[k];
+  switch (t.type) {
+    case tok_eof: return "end of file";
+    case L::NL: return "end of line";
+    default: break;
+  }
+  std::string text(s.text_of(t));
+  if (text.size() > 24) text = text.substr(0, 21) + "...";
+  return quote(text);
+}
+
+/// Where an error is reported: the offending token, or the chunk's end.
+struct ErrorStrategy::Site {
+  std::size_t tok = 0;   ///< index into ParseState::toks (the terminator for the chunk's end)
+  bool at_end = false;   ///< the chunk's EOF
+  const Tok* prev = nullptr;
+  SourceRange range;     ///< of the offending token
+  SourceRange after;     ///< just after the previous token
+  std::uint32_t span = 0;
+  bool same_line() const {
+    return prev && !at_end && range.line == prev->end_line;
+  }
+};
+
+ErrorStrategy::Site ErrorStrategy::site(antlr4::Parser* p, Token* off) {
+  Site at;
+  auto* stream = p->getTokenStream();
+  std::size_t index = off->getTokenIndex();
+  if (index > 0 && index != INVALID_INDEX) at.prev = &s_.toks[gidx(stream->get(index - 1))];
+  at.at_end = off->getType() == Token::EOF;
+  at.tok = at.at_end ? chunk_->term : gidx(off);
+  const Tok& t = s_.toks[at.tok];
+  at.range = s_.range(t);
+  at.after = at.prev ? s_.after(*at.prev) : at.range;
+  at.span = at.at_end ? chunk_->eof_span : t.span;
+  if (at.at_end && !chunk_->forced) at.range = at.after;
+  if (!at.at_end && t.type == L::NL) at.range = at.after;
+  return at;
+}
+
+void ErrorStrategy::reportError(antlr4::Parser* p, const antlr4::RecognitionException& e) {
+  if (inErrorRecoveryMode(p)) return;
+  beginErrorCondition(p);
+  Token* off = e.getOffendingToken() ? e.getOffendingToken() : p->getCurrentToken();
+  Site at = site(p, off);
+  std::string msg = message(p, e, at);
+  s_.error(at.span, at.range, std::move(msg));
+}
+
+std::string ErrorStrategy::message(antlr4::Parser* p, const antlr4::RecognitionException& e,
+                                   Site& at) {
+  antlr4::misc::IntervalSet expected = e.getExpectedTokens();
+  const Tok& t = s_.toks[at.tok];
+  std::string prev = at.prev ? quote(s_.text_of(*at.prev)) : "the start";
+  std::string shown = at.at_end ? describe(s_, chunk_->term) : describe(s_, at.tok);
+  if (at.at_end && chunk_->open_brace >= 0 && has(expected, L::RBRACE)) {
+    const Tok& o = s_.toks[static_cast<std::size_t>(chunk_->open_brace)];
+    return "expected '}' to close '{' opened at " + position(o);
+  }
+  if (expects_expression(expected)) {
+    if (!at.same_line()) at.range = at.after;
+    return "expected an expression after " + prev;
+  }
+  if (!at.at_end && t.bracket >= 0) {
+    const Tok& o = s_.toks[static_cast<std::size_t>(t.bracket)];
+    std::size_t closer = o.type == L::LPAREN ? L::RPAREN : L::RBRACK;
+    if (has(expected, closer))
+      return std::string("expected '") + (closer == L::RPAREN ? ")" : "]") + "' to close '" +
+             std::string(s_.text_of(o)) + "' opened at " + position(o);
+  }
+  if (only_terminators(expected)) return "expected a newline or ';' after the statement";
+  auto* ctx = dynamic_cast<antlr4::ParserRuleContext*>(e.getCtx());
+  if (ctx && ctx->getRuleIndex() == P::RuleStatement && ctx->getStart() == e.getOffendingToken())
+    return "unexpected " + shown + " at the start of a statement";
+  std::string list = expected_list(p, expected);
+  if (!list.empty()) {
+    if (!at.same_line()) at.range = at.after;
+    return "expected " + list + " after " + prev;
+  }
+  return "unexpected " + shown + (at.prev ? " after " + prev : "");
+}
+
+void ErrorStrategy::recover(antlr4::Parser* p, std::exception_ptr e) {
+  auto* ctx = p->getContext();
+  std::size_t rule = ctx ? ctx->getRuleIndex() : std::size_t{P::RuleChunk};
+  if (rule == P::RuleChunk || rule == P::RuleStatement) {
+    while (p->getCurrentToken()->getType() != Token::EOF) p->consume();
+    return;
+  }
+  if (rule == P::RuleEquation || rule == P::RulePairItem || rule == P::RuleDomainEntry) {
+    recover_item(p, ctx);
+    return;
+  }
+  std::rethrow_exception(e);
+}
+
+// Skips to the end of the failing block item: its line's end, `;`, or the block's `}`.
+void ErrorStrategy::recover_item(antlr4::Parser* p, antlr4::ParserRuleContext* ctx) {
+  auto* stream = p->getTokenStream();
+  int depth = 0;
+  std::size_t start = ctx->getStart()->getTokenIndex();
+  std::size_t here = p->getCurrentToken()->getTokenIndex();
+  for (std::size_t k = start; k < here; ++k) {
+    std::size_t type = stream->get(k)->getType();
+    if (type == L::LBRACE) ++depth;
+    if (type == L::RBRACE) --depth;
+  }
+  if (here == start && p->getCurrentToken()->getType() != Token::EOF) {
+    if (p->getCurrentToken()->getType() == L::LBRACE) ++depth;
+    p->consume();
+  }
+  for (;;) {
+    std::size_t type = p->getCurrentToken()->getType();
+    if (type == Token::EOF) return;
+    if (depth <= 0 && (type == L::NL || type == L::SEMI || type == L::RBRACE)) return;
+    if (type == L::LBRACE) ++depth;
+    if (type == L::RBRACE) --depth;
+    p->consume();
+  }
+}
+
+Token* ErrorStrategy::recoverInline(antlr4::Parser* p) {
+  throw antlr4::InputMismatchException(p);
+}
+
+}  // namespace naut::parse_detail

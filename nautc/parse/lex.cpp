@@ -1,0 +1,67 @@
+// Lexing: the file's bytes → compact tokens (state.hpp), with the generated NtlLexer.
+#include <antlr4-runtime.h>
+
+#include "NtlLexer.h"
+#include "parse/state.hpp"
+
+namespace naut::parse_detail {
+namespace {
+
+/// Feeds the lexer one code point per byte (Latin-1), so that any byte sequence lexes (no UTF-8
+/// decoding errors) and ANTLR's character positions are byte offsets and byte columns.
+class ByteStream : public antlr4::ANTLRInputStream {
+ public:
+  explicit ByteStream(std::string_view bytes) {
+    _data.resize(bytes.size());
+    for (std::size_t k = 0; k < bytes.size(); ++k)
+      _data[k] = static_cast<char32_t>(static_cast<unsigned char>(bytes[k]));
+  }
+};
+
+// Line and column one past the end of text[start, stop) that begins at (line, col).
+void end_position(std::string_view text, Tok& t) {
+  t.end_line = t.line;
+  t.end_col = t.col;
+  for (std::uint32_t k = t.start; k < t.stop; ++k) {
+    if (text[k] == '\n' && k + 1 < t.stop) {
+      ++t.end_line;
+      t.end_col = 1;
+    } else {
+      ++t.end_col;
+    }
+  }
+  if (t.type == ntlgen::NtlLexer::NL) t.end_col = t.col + 1;  // a newline is one column wide
+}
+
+}  // namespace
+
+void lex(ParseState& state) {
+  ByteStream input(state.text);
+  ntlgen::NtlLexer lexer(&input);
+  lexer.removeErrorListeners();
+  state.toks.clear();
+  for (;;) {
+    std::unique_ptr<antlr4::Token> t = lexer.nextToken();
+    Tok tok;
+    if (t->getType() == antlr4::Token::EOF) {
+      tok.type = tok_eof;
+      tok.start = tok.stop = static_cast<std::uint32_t>(state.text.size());
+      tok.line = static_cast<std::uint32_t>(t->getLine());
+      tok.col = static_cast<std::uint32_t>(t->getCharPositionInLine()) + 1;
+      tok.end_line = tok.line;
+      tok.end_col = tok.col + 1;
+      state.toks.push_back(tok);
+      return;
+    }
+    tok.type = static_cast<int>(t->getType());
+    tok.start = static_cast<std::uint32_t>(t->getStartIndex());
+    tok.stop = static_cast<std::uint32_t>(t->getStopIndex()) + 1;
+    tok.line = static_cast<std::uint32_t>(t->getLine());
+    tok.col = static_cast<std::uint32_t>(t->getCharPositionInLine()) + 1;
+    tok.hidden = t->getChannel() != antlr4::Token::DEFAULT_CHANNEL;
+    end_position(state.text, tok);
+    state.toks.push_back(tok);
+  }
+}
+
+}  // namespace naut::parse_detail

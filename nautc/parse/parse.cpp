@@ -1,0 +1,99 @@
+// parse_module(): lex → pre-scan → parse each statement → AST, on a thread with a large stack.
+#include "parse/parse.hpp"
+
+#include <pthread.h>
+
+#include <algorithm>
+#include <exception>
+#include <filesystem>
+#include <functional>
+#include <new>
+
+#include "parse/state.hpp"
+
+namespace naut {
+namespace {
+
+using parse_detail::ParseState;
+using parse_detail::PendingDiag;
+
+constexpr std::size_t big_stack = std::size_t{256} << 20;
+constexpr std::size_t max_file_size = std::size_t{1} << 30;
+
+void* run_job(void* arg) {
+  (*static_cast<std::function<void()>*>(arg))();
+  return nullptr;
+}
+
+// Runs `job` on a thread with a 256 MB stack (a second defence against deep recursion), or on
+// this thread when no such thread can be made.
+void with_big_stack(std::function<void()> job) {
+  pthread_attr_t attr;
+  pthread_t thread;
+  bool started = pthread_attr_init(&attr) == 0;
+  started = started && pthread_attr_setstacksize(&attr, big_stack) == 0 &&
+            pthread_create(&thread, &attr, run_job, &job) == 0;
+  pthread_attr_destroy(&attr);
+  if (started)
+    pthread_join(thread, nullptr);
+  else
+    job();
+}
+
+void parse_all(ParseState& state, ast::Module& module) {
+  try {
+    parse_detail::lex(state);
+    parse_detail::prescan(state);
+    parse_detail::parse_chunks(state, module);
+  } catch (const std::bad_alloc&) {
+    state.error(~0u, {}, "out of memory while parsing");
+  } catch (const std::exception& e) {
+    state.error(~0u, {}, std::string("internal compiler error while parsing: ") + e.what());
+  } catch (...) {
+    state.error(~0u, {}, "internal compiler error while parsing");
+  }
+}
+
+// One diagnostic per statement span (the first reported wins), then in source order.
+void emit(std::vector<PendingDiag>& pending, Diagnostics& diags) {
+  std::vector<PendingDiag> kept;
+  std::vector<std::uint32_t> seen;
+  for (auto& d : pending) {
+    if (d.span != ~0u && std::find(seen.begin(), seen.end(), d.span) != seen.end()) continue;
+    seen.push_back(d.span);
+    kept.push_back(std::move(d));
+  }
+  std::stable_sort(kept.begin(), kept.end(), [](const PendingDiag& a, const PendingDiag& b) {
+    return a.range.line != b.range.line ? a.range.line < b.range.line : a.range.col < b.range.col;
+  });
+  for (auto& d : kept) diags.error(d.range, std::move(d.message));
+}
+
+}  // namespace
+
+ast::Module parse_module(std::uint32_t file, Diagnostics& diags, const ParseOptions& opts) {
+  ast::Module module;
+  module.file = file;
+  const SourceManager& sources = diags.sources();
+  if (file == 0 || file > sources.size()) {
+    diags.error({}, "internal compiler error: parse_module called with an unknown file");
+    return module;
+  }
+  const SourceFile& source = sources.file(file);
+  module.name = std::filesystem::path(source.path).stem().string();
+  if (source.text.size() >= max_file_size) {
+    diags.error_at_file(source.path, "file too large to parse (1 GB or more)");
+    return module;
+  }
+  ParseState state;
+  state.file = file;
+  state.text = source.text;
+  state.opts = opts;
+  state.opts.max_depth = std::clamp(state.opts.max_depth, 1, 10000);
+  state.opts.max_operators = std::clamp(state.opts.max_operators, 1, 100000);
+  with_big_stack([&] { parse_all(state, module); });
+  emit(state.diags, diags);
+  return module;
+}
+
+}  // namespace naut

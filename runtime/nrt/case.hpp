@@ -1,0 +1,14 @@
+#pragma once
+/// The one header a generated case includes: tensors, math, kernels, random numbers, reductions,
+/// the domain and cell list, the state and nrt::run. See runtime/API.md for the contract.
+#include "nrt/check.hpp"
+#include "nrt/domain.hpp"
+#include "nrt/integrators.hpp"
+#include "nrt/kernels.hpp"
+#include "nrt/math.hpp"
+#include "nrt/neighbours.hpp"
+#include "nrt/reduce.hpp"
+#include "nrt/rng.hpp"
+#include "nrt/run.hpp"
+#include "nrt/state.hpp"
+#include "nrt/tensor.hpp"

@@ -1,0 +1,148 @@
+#pragma once
+/// nrt::Neighbours<D>: the cell list over a Domain: cell-sorting of the real particles, ghost
+/// entries for periodic images and symmetric mirrors, and the accessors of the generated pair loop.
+///
+/// Needs: positions inside the box (after `confine`); every interaction radius <= domain.cell.
+/// Guarantees:
+///   - the grid is the domain's n[0] x ... cells plus one padding layer on every side; cell c has
+///     linear index sum_a (k_a + 1) * stride_a (x fastest); real particles lie in interior cells,
+///     ghosts only in padding cells; every cell holds a contiguous index range
+///     [cell_begin(c), cell_end(c)): real particles [0, n), ghosts [n, n + n_ghost);
+///   - `sort` computes a stable counting-sort permutation by cell (identity if already sorted);
+///   - `build_ghosts` creates, for every real particle within `cell` of a periodic or symmetric
+///     face, its image across that face, and for corners/edges every combination over the axes
+///     involved; a periodic image is shifted by the box length, a mirror image is 2*max - x or
+///     2*min - x; ghosts are sorted by padding cell, in source order within a cell;
+///   - `refresh` sets the ghost entries of one array from their sources: vectors flip the
+///     component of each mirrored axis, matrices become F M F with F = diag(+-1), antisymmetric
+///     fields are negated once per mirrored axis (so a doubly mirrored corner keeps its sign);
+///     periodic images are plain copies.
+/// MPI later: a halo from another rank is one more kind of ghost (a source in a receive buffer
+/// instead of a local index), placed in the padding cells of the rank's sub-box; the index
+/// layout, the cell ranges and the generated loops stay as they are.
+#include <cstdint>
+#include <vector>
+
+#include "nrt/domain.hpp"
+
+namespace nrt {
+
+/// Where a ghost entry comes from: the real particle `src` and the mirrored axes (bit a set:
+/// mirrored across axis a). Periodic shifts need no record (positions are set at build).
+struct GhostSource {
+  int src;
+  std::uint32_t mirror;
+};
+
+template <int D>
+class Neighbours {
+ public:
+  /// Lays the grid over the domain (once, or again when the domain changes).
+  void setup(const Domain<D>& dom);
+  const Domain<D>& domain() const { return dom_; }
+
+  /// Cells of r[0, n) and the stable permutation that sorts them: after it, perm()[k] is the old
+  /// index of the particle now at k. Returns false when the order is already sorted (perm empty).
+  bool sort(const Vec<D>* r, int n);
+  const std::vector<int>& perm() const { return perm_; }
+
+  /// With r[0, n) sorted (after applying perm): records ghosts and their cells, fills cell ranges.
+  /// Returns the number of ghosts; ghost positions are then written by `ghost_positions`.
+  int build_ghosts(const Vec<D>* r, int n);
+  /// Writes the positions of the ghosts into r[n, n + n_ghost).
+  void ghost_positions(Vec<D>* r) const;
+
+  /// Sets the ghost entries a[n + g] from their sources (see the header comment).
+  template <class T>
+  void refresh(T* a, bool antisymmetric) const;
+
+  // ---- what the generated pair loop calls ----
+  int n_real() const { return n_; }
+  int n_ghost() const { return static_cast<int>(ghosts_.size()); }
+  int cell_of(int i) const { return cell_[i]; }
+  int stencil_size() const { return stencil_size_; }
+  int stencil(int o) const { return stencil_[o]; }
+  int cell_begin(int c) const { return range_[2 * c]; }
+  int cell_end(int c) const { return range_[2 * c + 1]; }
+  /// Calls f(j) for every real or ghost index j in the 3^D cells around real particle i
+  /// (j == i included; the caller tests the distance).
+  template <class F>
+  void for_each_candidate(int i, F&& f) const {
+    const int c = cell_[i];
+    for (int o = 0; o < stencil_size_; ++o) {
+      const int cc = c + stencil_[o];
+      for (int j = range_[2 * cc], e = range_[2 * cc + 1]; j < e; ++j) f(j);
+    }
+  }
+
+  int cells_total() const { return cells_total_; }
+  int cells_per_axis(int a) const { return n_cells_[a]; }
+  double cell_width(int a) const { return width_[a]; }
+  const std::vector<GhostSource>& ghosts() const { return ghosts_; }
+
+ private:
+  int interior_cell(const Vec<D>& x) const;
+  void add_ghosts_of(int i, const Vec<D>& x);
+
+  Domain<D> dom_{};
+  int n_cells_[D] = {};
+  int stride_[D] = {};
+  double width_[D] = {}, inv_width_[D] = {};
+  int cells_total_ = 0;
+  int stencil_size_ = 0;
+  int stencil_[27] = {};
+  int n_ = 0;
+
+  std::vector<int> cell_;         // cell of each real particle (sorted order after sort)
+  std::vector<int> perm_;         // sort permutation
+  std::vector<int> range_;        // 2 * cells_total: begin, end of every cell
+  std::vector<std::uint8_t> padding_;  // 1 for the cells of the padding layer
+  std::vector<int> cell_tmp_;
+  std::vector<int> count_;        // counting-sort scratch, cells_total + 1
+  std::vector<GhostSource> ghosts_;
+  std::vector<int> ghost_cell_;   // padding cell of each ghost (build order, then sorted)
+  std::vector<std::uint32_t> ghost_op_;  // per axis 2 bits: 0 none, 1 low face, 2 high face
+  std::vector<GhostSource> ghost_tmp_;
+  std::vector<std::uint32_t> ghost_op_tmp_;
+};
+
+extern template class Neighbours<1>;
+extern template class Neighbours<2>;
+extern template class Neighbours<3>;
+
+namespace detail {
+inline double ghost_value(double v, std::uint32_t, bool negate) { return negate ? -v : v; }
+template <int D>
+inline Vec<D> ghost_value(Vec<D> v, std::uint32_t mirror, bool negate) {
+  for (int a = 0; a < D; ++a)
+    if ((mirror >> a & 1u) != 0u) v[a] = -v[a];
+  return negate ? -v : v;
+}
+template <int D>
+inline Mat<D> ghost_value(Mat<D> m, std::uint32_t mirror, bool negate) {
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c)
+      if (((mirror >> r) ^ (mirror >> c)) & 1u) m(r, c) = -m(r, c);
+  return negate ? -m : m;
+}
+template <class T>
+inline T ghost_value(T v, std::uint32_t, bool) {  // integers (id, gid): plain copies
+  return v;
+}
+}  // namespace detail
+
+template <int D>
+template <class T>
+void Neighbours<D>::refresh(T* a, bool antisymmetric) const {
+  const int ng = n_ghost();
+  T* out = a + n_;
+  const GhostSource* gs = ghosts_.data();
+#pragma omp parallel for schedule(static) if (ng > 8192)
+  for (int g = 0; g < ng; ++g) {
+    const std::uint32_t m = gs[g].mirror;
+    const bool negate = antisymmetric && (__builtin_popcount(m) & 1);
+    out[g] = detail::ghost_value(a[gs[g].src], m, negate);
+  }
+}
+
+}  // namespace nrt

@@ -1,0 +1,37 @@
+#pragma once
+/// Whole-state operations on a StateBase's type-erased arrays and globals (runtime-internal):
+/// the output view, restoring from a snapshot (--restart), and in-memory backups.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nrt/io.hpp"
+#include "nrt/state_base.hpp"
+
+namespace nrt {
+
+/// r, id, gid, the fields with traits.output and every global of the current state.
+void fill_view(StateBase& s, io::SnapshotView& v);
+
+/// --restart: globals (vars, and params not given by --set), r, id, gid and every field, time and
+/// step. Returns an error message or "".
+std::string restore_state(StateBase& s, const io::Snapshot& snap);
+
+/// A copy of the whole state in memory (arrays' real entries, globals, time, step, counters).
+class Backup {
+ public:
+  void save(const StateBase& s);
+  void load(StateBase& s) const;
+  std::size_t bytes() const { return bytes_; }
+
+ private:
+  std::vector<std::vector<unsigned char>> arrays_;
+  std::vector<double> globals_;
+  double t_ = 0.0;
+  std::int64_t step_ = 0, next_id_ = 0, removed_ = 0;
+  int n_ = 0;
+  std::size_t bytes_ = 0;
+};
+
+}  // namespace nrt

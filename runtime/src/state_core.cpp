@@ -1,0 +1,152 @@
+// nrt::StateCore<D>: confinement, cell-list rebuilds and particle sets (D = 1, 2, 3).
+#include <cmath>
+#include <cstring>
+#include <variant>
+
+#include <fmt/format.h>
+
+#include "nrt/io.hpp"
+#include "nrt/state.hpp"
+
+namespace nrt {
+
+template <int D>
+void StateCore<D>::setup(const CaseInfo<D>& info) {
+  info_ = info;
+  nb_.setup(info.domain);
+  source_dir = info.source_dir;
+  stale = true;
+}
+
+template <int D>
+void StateCore<D>::moved() {
+  const Domain<D>& dom = info_.domain;
+  keep_.resize(n);
+  int lost = 0;
+  Vec<D>* r = positions();
+  std::uint8_t* keep = keep_.data();
+  const int count = n;
+#pragma omp parallel for schedule(static) reduction(+ : lost) if (count > 4096)
+  for (int i = 0; i < count; ++i) {
+    const bool gone = confine(dom, r[i]) == Confined::removed;
+    keep[i] = gone ? 0 : 1;
+    lost += gone ? 1 : 0;
+  }
+  if (lost > 0) {
+    resize_arrays(n);
+    compact_arrays(keep, n - lost);
+  }
+  stale = true;
+}
+
+template <int D>
+void StateCore<D>::rebuild() {
+  resize_arrays(n);  // drop the old ghosts
+  if (nb_.sort(positions(), n)) permute_arrays(nb_.perm().data(), n);
+  const int ng = nb_.build_ghosts(positions(), n);
+  resize_arrays(static_cast<std::size_t>(n) + ng);
+  nb_.ghost_positions(positions());
+  nb_.refresh(static_cast<std::int64_t*>(arrays[1].data(arrays[1].vec)), false);
+  nb_.refresh(static_cast<std::int32_t*>(arrays[2].data(arrays[2].vec)), false);
+  stale = false;
+}
+
+template <int D>
+Range StateCore<D>::append_positions(const double* xyz, int count, std::int32_t group) {
+  resize_arrays(n);
+  Range rg;
+  rg.begin = n;
+  rg.end = n + count;
+  resize_arrays(static_cast<std::size_t>(n) + count);
+  Vec<D>* r = positions();
+  auto* id = static_cast<std::int64_t*>(arrays[1].data(arrays[1].vec));
+  auto* gid = static_cast<std::int32_t*>(arrays[2].data(arrays[2].vec));
+  for (int k = 0; k < count; ++k) {
+    for (int a = 0; a < D; ++a) r[n + k][a] = xyz[static_cast<std::size_t>(k) * D + a];
+    id[n + k] = next_id++;
+    gid[n + k] = group;
+  }
+  n += count;
+  stale = true;
+  return rg;
+}
+
+template <int D>
+Range StateCore<D>::add_lattice(const Vec<D>& origin, const Vec<D>& size, const Vec<D>& spacing,
+                                std::int32_t group) {
+  long long count[D];
+  long long total = 1;
+  for (int a = 0; a < D; ++a) {
+    const double k = spacing[a] > 0.0 ? std::floor(size[a] / spacing[a] + 1e-9) : 0.0;
+    count[a] = k > 0.0 && k < 2e9 ? static_cast<long long>(k) : 0;
+    total *= count[a];
+    if (total > 2000000000LL) break;
+  }
+  if (total > 2000000000LL) {
+    setup_error("a lattice particle set has more than 2e9 particles");
+    return Range{n, n, {}};
+  }
+  std::vector<double> xyz(static_cast<std::size_t>(total) * D);
+  for (long long q = 0; q < total; ++q) {
+    long long rest = q;
+    for (int a = 0; a < D; ++a) {
+      const long long k = rest % count[a];
+      rest /= count[a];
+      xyz[static_cast<std::size_t>(q) * D + a] =
+          origin[a] + spacing[a] * (static_cast<double>(k) + 0.5);
+    }
+  }
+  return append_positions(xyz.data(), static_cast<int>(total), group);
+}
+
+template <int D>
+Range StateCore<D>::add_points(const char* path, std::int32_t group) {
+  const std::string full = resolve(path);
+  auto got = io::read_points(full, D);
+  if (auto* e = std::get_if<io::Error>(&got)) {
+    setup_error(e->message);
+    return Range{n, n, {}};
+  }
+  const io::Points& pts = std::get<io::Points>(got);
+  return append_positions(pts.xyz.data(), static_cast<int>(pts.n), group);
+}
+
+template <int D>
+Range StateCore<D>::add_snapshot(const char* path, std::int32_t group) {
+  const std::string full = resolve(path);
+  auto got = io::read_snapshot(full);
+  if (auto* e = std::get_if<io::Error>(&got)) {
+    setup_error(e->message);
+    return Range{n, n, {}};
+  }
+  const io::Snapshot& snap = std::get<io::Snapshot>(got);
+  if (snap.dim != D) {
+    setup_error(fmt::format("{}: a {}-D snapshot in a {}-D case", full, snap.dim, D));
+    return Range{n, n, {}};
+  }
+  Range rg = append_positions(snap.r.data(), static_cast<int>(snap.n), group);
+  auto* gid = static_cast<std::int32_t*>(arrays[2].data(arrays[2].vec));
+  if (group < 0)
+    for (int k = rg.begin; k < rg.end; ++k) gid[k] = snap.gid[k - rg.begin];
+  for (std::size_t k = 3; k < arrays.size(); ++k) {
+    const ArrayRef& a = arrays[k];
+    const io::Array* src = snap.find_field(a.name);
+    if (!src) continue;
+    if (src->dim_components != a.doubles) {
+      setup_error(fmt::format("{}: field '{}' has {} components per particle, the case expects {}",
+                              full, a.name, src->dim_components, a.doubles));
+      continue;
+    }
+    auto* dst = static_cast<unsigned char*>(a.data(a.vec)) +
+                static_cast<std::size_t>(rg.begin) * a.elem_size;
+    std::memcpy(dst, src->data.data(), snap.n * a.elem_size);
+    rg.from_file.push_back(a.name);
+  }
+  return rg;
+}
+
+template class StateCore<1>;
+template class StateCore<2>;
+template class StateCore<3>;
+
+}  // namespace nrt
