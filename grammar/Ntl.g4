@@ -1,19 +1,23 @@
 // The grammar of `.ntl` (docs/language.md).
 //
-// How it is driven (nautc/parse/): the parse stage lexes the whole file with NtlLexer, then a
-// token pre-scan hides newlines inside ( ) and [ ], checks bracket balance and nesting depth, and
-// cuts the file into top-level statements; each statement is parsed on its own with the `chunk`
-// rule. The lexer never fails (unknown characters, unterminated strings and comments, malformed
-// numbers are tokens of their own that the pre-scan reports). Fixed words that are not keywords
-// (lattice, file, snapshot, gid, antisymmetric, scalar/vector/matrix, output formats, `t` in
+// How it is driven (nautc/parse/): the file is lexed into the token types below (by a hand-written
+// lexer that is tested to agree with NtlLexer, which is too slow for 10 MB inputs), then a token
+// pre-scan hides newlines inside ( ) and [ ], checks bracket balance and nesting depth, and cuts
+// the file into top-level statements; each is parsed with the `chunk` rule, ended by END. The
+// lexer never fails: unknown characters, unterminated strings and comments, malformed numbers are
+// tokens of their own that the pre-scan reports. Fixed words that are not keywords (lattice,
+// file, snapshot, gid, antisymmetric, scalar/vector/matrix, output formats, `t` in
 // `run until t >= E`, `cell` in `within cell`, `i`/`j` in subscripts, domain keys, lattice
 // argument names) are parsed as ID and checked by the AST builder.
 grammar Ntl;
 
 // ---------------------------------------------------------------- statements
 
-/// One top-level statement, as cut out by the pre-scan (EOF is its terminator).
-chunk : statement EOF ;
+/// The parser's tokens: END ends each top-level statement (the pre-scan inserts it).
+tokens { END }
+
+/// One top-level statement, as cut out by the pre-scan.
+chunk : statement END ;
 
 statement
   : dimensionsStmt
@@ -39,7 +43,11 @@ fieldStmt      : FIELD name=ID (':' shape=ID)? '=' expr (flag=ID)? ;
 
 domainStmt     : DOMAIN '{' (sep | domainEntry | domainJunk)* '}' ;
 domainEntry    : ID '=' expr ;
-domainJunk     : (~(ID | NL | ';' | '{' | '}') | braceGroup) junkRest ;
+domainJunk
+  : (~(ID | NL | ';' | '{' | '}' | END | '+' | '-' | '*' | '/' | '^' | '<' | '<=' | '>' | '>='
+      | '==' | '!=' | AND | OR | '?' | ':' | '.' | '(' | '[' | ',' | WHERE) | braceGroup)
+    junkRest
+  ;
 
 particlesStmt  : PARTICLES name=ID '=' source=ID '(' sourceArgs? ')' (gid=ID '=' expr)? ;
 sourceArgs     : STRING | namedArg (',' namedArg)* ;
@@ -57,11 +65,19 @@ pairItem
   | SUM expr          # pairSum
   | pairJunk          # pairOther
   ;
-pairJunk       : (~(LET | SUM | NL | ';' | '{' | '}') | braceGroup) junkRest ;
+pairJunk
+  : (~(LET | SUM | NL | ';' | '{' | '}' | END | '+' | '-' | '*' | '/' | '^' | '<' | '<='
+      | '>' | '>=' | '==' | '!=' | AND | OR | '?' | ':' | '.' | '(' | '[' | ',' | WHERE) | braceGroup)
+    junkRest
+  ;
 
 stepStmt       : STEP '{' (sep | equation | stepJunk)* '}' ;
 equation       : first=ID (':' second=ID)? '=' rhs=expr (WHERE cond=expr)? ;
-stepJunk       : (~(ID | NL | ';' | '{' | '}') | braceGroup) junkRest ;
+stepJunk
+  : (~(ID | NL | ';' | '{' | '}' | END | '+' | '-' | '*' | '/' | '^' | '<' | '<=' | '>' | '>='
+      | '==' | '!=' | AND | OR | '?' | ':' | '.' | '(' | '[' | ',' | WHERE) | braceGroup)
+    junkRest
+  ;
 
 runStmt        : RUN (UNTIL ID '>=' expr | FOR expr STEPS) ;
 outputStmt     : OUTPUT EVERY expr (AS format=ID)? (FIELDS idList)? ;
@@ -69,9 +85,10 @@ outputStmt     : OUTPUT EVERY expr (AS format=ID)? (FIELDS idList)? ;
 sep : NL | ';' ;
 
 /// The rest of a line that cannot start an item of a block (`*Junk` above); the builder reports
-/// it. Braces inside it must balance.
-junkRest : (~(NL | ';' | '{' | '}') | braceGroup)* ;
-braceGroup : '{' (~('{' | '}') | braceGroup)* '}' ;
+/// it. Braces inside it must balance. A junk line never starts with a token that could continue
+/// an expression (CONT), so that the end of an item is never mistaken for the start of junk.
+junkRest : (~(NL | ';' | '{' | '}' | END) | braceGroup)* ;
+braceGroup : '{' (~('{' | '}' | END) | braceGroup)* '}' ;
 
 // ---------------------------------------------------------------- expressions
 
@@ -91,9 +108,9 @@ expr
 
 postfix : primary postfixOp* ;
 postfixOp
-  : '.' ID                  # memberOp
+  : '.' ID                       # memberOp
   | '(' (expr (',' expr)*)? ')'  # callOp
-  | '[' expr ']'            # subscriptOp
+  | '[' expr ']'                 # subscriptOp
   ;
 
 primary
@@ -155,8 +172,8 @@ LINE_COMMENT : '//' ~[\r\n]* -> channel(HIDDEN) ;
 BLOCK_COMMENT : '/*' .*? '*/' -> channel(HIDDEN) ;
 UNTERMINATED_COMMENT : '/*' .*? EOF ;
 
-NL : '\r'? '\n' | '\r' ;
-WS : [ \t\f]+ -> skip ;
+NL : '\r'? '\n' ;
+WS : [ \t\f\r]+ -> skip ;
 
 LE : '<=' ;
 GE : '>=' ;

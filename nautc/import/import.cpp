@@ -417,11 +417,11 @@ void Importer::assemble(ast::Module& out) {
   std::stable_sort(report_.entries.begin(), report_.entries.end(),
                    [](const auto& a, const auto& b) { return a.line < b.line; });
   std::vector<std::string> block;
-  block.push_back(" Imported from " + p.filename().string() +
+  block.push_back("Imported from " + p.filename().string() +
                   " (Nauticle XML, 2017 form) by nautc import.");
-  if (!report_.entries.empty()) block.push_back(" Import report:");
+  if (!report_.entries.empty()) block.push_back("Import report:");
   for (const auto& e : report_.entries)
-    block.push_back("   line " + std::to_string(e.line) + ": " + e.text);
+    block.push_back("  line " + std::to_string(e.line) + ": " + e.text);
   auto& first = out.items.front().comments;
   first.insert(first.begin(), block.begin(), block.end());
 }

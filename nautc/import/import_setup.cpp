@@ -1,6 +1,6 @@
 // The domain, the particle sets and the parameter space (the Importer's second half).
+#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,12 +13,9 @@ namespace naut::xml {
 using ast::ExprPtr;
 
 std::string shortest(double v) {
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision) {
-    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
+  char buf[64];
+  auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 namespace {
@@ -212,114 +209,6 @@ void Importer::convert_grids() {
     if (const Leaf* f = find_leaf(g, "file")) convert_point_file(g, *gid, *f);
     else convert_lattice(g, k, *gid);
   }
-}
-
-void Importer::convert_lattice(const Section& g, std::size_t index, int gid) {
-  const Leaf& pos_l = *find_leaf(g, "gpos");
-  const Leaf& size_l = *find_leaf(g, "gsize");
-  const Leaf& dist_l = *find_leaf(g, "gip_dist");
-  const Leaf* off_l = find_leaf(g, "goffset");
-  auto pos = number_value(pos_l, "<gpos>"), size = number_value(size_l, "<gsize>");
-  auto dist = number_value(dist_l, "<gip_dist>");
-  std::optional<Tensor> off = off_l ? number_value(*off_l, "<goffset>") : Tensor::scalar(0);
-  if (!pos || !size || !dist || !off) return;
-  auto fits = [&](const Tensor& t, const Leaf& l, bool broadcast) {
-    if ((t.cols == 1 && t.rows == dim_) || (broadcast && t.is_scalar())) return true;
-    diags_.error(l.value.whole(), "<" + l.tag + "> needs one value per dimension (" +
-                                      std::to_string(dim_) + ")");
-    return false;
-  };
-  if (!fits(*pos, pos_l, false) || !fits(*size, size_l, false) || !fits(*dist, dist_l, true) ||
-      (off_l && !fits(*off, *off_l, true)))
-    return;
-  std::vector<ExprPtr> origin, extent, spacing;
-  std::vector<std::string> counts, spacing_src;
-  bool offset = false, adjusted = false, original_extent = true;
-  const SourceRange r = g.range;
-  for (int k = 0; k < dim_; ++k) {
-    double s = size->v[k], d = dist->v[dist->is_scalar() ? 0 : k];
-    double o = off->v[off->is_scalar() ? 0 : k];
-    if (!(d > 0) || !(s > 0)) {
-      diags_.error(!(d > 0) ? dist_l.value.whole() : size_l.value.whole(),
-                   "<gip_dist> and <gsize> must be positive");
-      return;
-    }
-    // The original's node placement (pmGrid::initialize_direction + generate).
-    int with_offset = std::abs(o) > d * 1e-6 ? 1 : 0;
-    double span = s - 2 * o * with_offset;
-    double cells = span / d;
-    long n = cells >= 0 ? static_cast<long>(cells) + with_offset : 0;
-    if (n - with_offset <= 0) {
-      diags_.error(size_l.value.whole(), "the grid has no nodes along axis " +
-                                             std::to_string(k) + " (<gsize> is smaller than "
-                                                                 "<gip_dist>" +
-                                             (with_offset ? " plus twice <goffset>)" : ")"));
-      return;
-    }
-    double step = span / static_cast<double>(n - with_offset);  // nodes at gpos + step*(i + 1/2)
-    offset = offset || with_offset;
-    counts.push_back(std::to_string(n));
-    ExprPtr sp;
-    if (std::abs(step - d) <= 1e-12 * d) {
-      sp = component(dist_l, *parsed(dist_l), k, true);
-      step = d;
-      const OExpr& de = *parsed(dist_l);
-      spacing_src.push_back(de.kind == OExpr::Kind::tensor ? plain_source(de.args[k].source)
-                                                           : plain_source(de.source));
-    } else {
-      adjusted = true;
-      sp = make_number(step, shortest(step), dist_l.value.whole());
-      spacing_src.push_back(shortest(step));
-    }
-    origin.push_back(component(pos_l, *parsed(pos_l), k, false));
-    // Our lattice has floor(size/spacing) nodes: keep <gsize> when that count matches.
-    ExprPtr ext;
-    if (std::floor(s / step) == static_cast<double>(n)) {
-      ext = component(size_l, *parsed(size_l), k, false);
-    } else {
-      original_extent = false;
-      double f = std::floor(static_cast<double>(n) * step / step) == static_cast<double>(n) ? 0 : 0.5;
-      ExprPtr again = std::abs(step - d) <= 1e-12 * d ? component(dist_l, *parsed(dist_l), k, true)
-                                                      : make_number(step, shortest(step), r);
-      ext = times(make_number(n + f, shortest(n + f), r), std::move(again), r);
-    }
-    if (!sp || !origin.back() || !ext) return;
-    spacing.push_back(std::move(sp));
-    extent.push_back(std::move(ext));
-  }
-  ast::ParticlesDecl p;
-  p.name = ast::Ident{sanitize("grid" + std::to_string(index + 1), taken_).name, r};
-  taken_.insert(p.name.name);
-  p.source = ast::SetSource::lattice;
-  const OExpr& pe = *parsed(pos_l);
-  const OExpr& se = *parsed(size_l);
-  ExprPtr o = pe.kind == OExpr::Kind::tensor ? vector_of(std::move(origin), r)
-                                             : as_value(*convert(pe, ctx_), ctx_, pe.range);
-  ExprPtr sz = se.kind != OExpr::Kind::tensor && original_extent
-                   ? as_value(*convert(se, ctx_), ctx_, se.range)
-                   : vector_of(std::move(extent), r);
-  bool one_spacing = std::all_of(spacing_src.begin(), spacing_src.end(),
-                                 [&](const std::string& x) { return x == spacing_src.front(); });
-  ExprPtr spc = one_spacing ? std::move(spacing.front()) : vector_of(std::move(spacing), r);
-  p.args.push_back({ast::Ident{"origin", pos_l.tag_range}, std::move(o)});
-  p.args.push_back({ast::Ident{"size", size_l.tag_range}, std::move(sz)});
-  p.args.push_back({ast::Ident{"spacing", dist_l.tag_range}, std::move(spc)});
-  p.gid = make_number(gid, std::to_string(gid), find_leaf(g, "gid")->value.whole());
-  std::string nodes;
-  for (const std::string& c : counts) nodes += (nodes.empty() ? "" : " × ") + c;
-  if (offset)
-    note(off_l->line, "grid " + std::to_string(index + 1) + " (gid " + std::to_string(gid) +
-                          "): <goffset> `" + plain_source(off_l->value.text) +
-                          "`: the original shrinks each span by 2·offset and places n+1 nodes "
-                          "from gpos + d/2 (the offset does not shift them): " + nodes +
-                          " nodes; imported as the lattice with exactly these nodes");
-  else if (adjusted)
-    note(dist_l.line, "grid " + std::to_string(index + 1) +
-                          ": <gip_dist> adjusted so that whole cells fill <gsize> (as the "
-                          "original does): " + nodes + " nodes");
-  std::vector<std::string> comments = g.comments;
-  for (const Leaf& l : g.leaves) comments.insert(comments.end(), l.comments.begin(), l.comments.end());
-  particles_.push_back({std::move(p), r, std::move(comments)});
 }
 
 bool Importer::check_point_file(const Leaf& file, const std::string& path) {

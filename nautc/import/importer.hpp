@@ -12,6 +12,16 @@
 
 namespace naut::xml {
 
+/// One axis of an original <grid> as pmGrid builds it: `nodes` nodes at gpos + step·(k + 1/2).
+struct GridAxis {
+  long nodes = 0;
+  double step = 0;
+  bool offset = false;  ///< a nonzero <goffset> changed the count and the spacing
+};
+/// The original's node placement along one axis (pmGrid::initialize_direction); nullopt when the
+/// axis has no nodes (or, with an offset, too few to space).
+std::optional<GridAxis> original_grid_axis(double size, double dist, double offset);
+
 class Importer {
  public:
   Importer(std::uint32_t file, Diagnostics& diags, ImportReport& report);
@@ -51,7 +61,16 @@ class Importer {
   ast::ExprPtr physical_bound(const Leaf& bound, const Tensor& cells, int axis);
   ast::ExprPtr component(const Leaf& leaf, const OExpr& e, int axis, bool broadcast);
   void convert_grids();
+  // import_lattice.cpp
+  struct LatticeInputs {
+    const Leaf *pos = nullptr, *size = nullptr, *dist = nullptr, *off = nullptr;
+    Tensor p, s, d, o;
+  };
+  bool lattice_inputs(const Section& g, LatticeInputs& in);
+  ast::ExprPtr whole(const Leaf& leaf);
   void convert_lattice(const Section& g, std::size_t index, int gid);
+  void report_lattice(const LatticeInputs& in, const std::vector<GridAxis>& axes,
+                      std::size_t index, int gid);
   void convert_point_file(const Section& g, int gid, const Leaf& file);
   bool check_point_file(const Leaf& file, const std::string& path);
   void hot_start();

@@ -28,6 +28,10 @@ OShape interaction_shape(const FnInfo& f, const std::vector<OShape>& args, int d
       return a == OShape::vector ? OShape::scalar
              : a == OShape::matrix ? OShape::vector
                                    : OShape::unknown;
+    case ResultRule::square:
+      return a == OShape::scalar ? OShape::scalar
+             : a == OShape::vector ? OShape::matrix
+                                   : OShape::unknown;
     case ResultRule::vector: return OShape::vector;
     case ResultRule::matrix: return OShape::matrix;
     case ResultRule::scalar: return OShape::scalar;

@@ -119,7 +119,7 @@ class Reader {
     return offset_range(src_, file_, off, off + std::strlen(n.name()));
   }
   std::uint32_t line_of(pugi::xml_node n) const { return node_range(n).line; }
-  std::string where(pugi::xml_node n) const { return "<" + std::string(n.name()) + ">"; }
+  std::string where(pugi::xml_node n) const { return std::string("<").append(n.name()).append(">"); }
 
   void section_start(pugi::xml_node n, Section& s) {
     if (s.present) {
@@ -187,7 +187,7 @@ void Reader::container(pugi::xml_node n, const std::vector<Child>& children, std
     }
     std::string allowed;
     for (const Child& ch : children)
-      allowed += (allowed.empty() ? "" : ", ") + ("<" + std::string(ch.name) + ">");
+      allowed.append(allowed.empty() ? "<" : ", <").append(ch.name).append(">");
     std::string msg = "unknown tag " + where(c) + " in " + where(n) + " (expected " + allowed + ")";
     std::string_view name = c.name();
     if (name == "function_space" || name == "functions" || name == "solver")

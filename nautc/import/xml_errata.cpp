@@ -71,7 +71,8 @@ void fix_sfm_target(std::vector<EquationText>& eqs, ImportReport& report,
       report.entries.push_back(
           {q.line, "equation `" + q.xml_name + "`: `" + q.lhs + "=sfm(...)` overwrote `" + q.lhs +
                        "` with the acceleration sfm returns, while `" + y +
-                       "`, which the next integration `" + stripped(next.rhs->source) +
+                       "`, which the next integration `" + next.lhs + "=" +
+                       stripped(next.rhs->source) +
                        "` reads, was never set; imported as `" + y +
                        " = sfm.sfm(...)` (the paper's erratum)"});
       q.lhs = y;

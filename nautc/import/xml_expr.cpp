@@ -114,7 +114,7 @@ class Parser {
       } else {
         std::string shown = static_cast<unsigned char>(c) < 0x20 || c == 0x7f
                                 ? "a control character"
-                                : "`" + std::string(1, c) + "`";
+                                : std::string("`").append(1, c).append("`");
         if (static_cast<unsigned char>(c) >= 0x80) shown = "a non-ASCII character";
         error(k, k + 1, "unexpected character " + shown + " in an expression");
         return false;

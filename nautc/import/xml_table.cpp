@@ -62,7 +62,7 @@ constexpr FnInfo table[] = {
     // interactions (pairs in lib/)
     {"sph_s", 5, 5, K::interaction, "S", "sph", 3, R::like_arg, 0, sph_note},
     {"sph_x", 5, 5, K::interaction, "X", "sph", 3, R::like_arg, 0, sph_note},
-    {"sph_i", 5, 5, K::interaction, "I", "sph", 3, R::matrix, 0,
+    {"sph_i", 5, 5, K::interaction, "I", "sph", 3, R::square, 0,
      "the original's (X) sph_I used the kernel derivative instead of the kernel (a bug); "
      ".ntl's sph.I uses the kernel"},
     {"sph_g00", 5, 5, K::interaction, "G00", "sph", 3, R::gradient},
@@ -79,6 +79,9 @@ constexpr FnInfo table[] = {
     {"sph_l1", 6, 6, K::interaction, "L1", "sph", 4, R::like_arg, 1,
      "the original (X) took sph_L1's kernel index from its density argument (a bug); .ntl "
      "uses the kernel argument"},
+    {"sph_l2", 5, 5, K::interaction, "L2", "sph", 3, R::like_arg, 0},
+    {"sph_a", 5, 5, K::interaction, "A", "sph", 3, R::vector},
+    {"sph_t", 6, 6, K::interaction, "T", "sph", 4, R::vector},
     {"neighbors", 1, 1, K::interaction, "neighbors", "sph", -1, R::scalar},
     {"dem_l", 7, 7, K::interaction, "l", "dem", -1, R::vector},
     {"dem_a", 7, 7, K::interaction, "a", "dem", -1, R::torque},

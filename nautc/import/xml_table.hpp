@@ -31,6 +31,7 @@ enum class ResultRule : std::uint8_t {
   divergence,   ///< vector → scalar, matrix → vector
   vector,       ///< always a vector
   matrix,       ///< always a matrix
+  square,       ///< scalar → scalar, vector → matrix (an outer product)
   scalar,       ///< always a scalar
   torque,       ///< a vector in 3-D, a scalar in 2-D
 };

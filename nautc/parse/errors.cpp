@@ -17,12 +17,31 @@ bool expects_expression(const antlr4::misc::IntervalSet& e) {
 bool only_terminators(const antlr4::misc::IntervalSet& e) {
   if (e.isEmpty()) return false;
   for (auto v : e.toList())
-    if (auto t = static_cast<std::size_t>(v); !(t == Token::EOF || t == L::NL || t == L::SEMI || t == L::RBRACE)) return false;
+    if (auto t = static_cast<std::size_t>(v);
+        !(t == Token::EOF || t == L::END || t == L::NL || t == L::SEMI || t == L::RBRACE))
+      return false;
   return true;
 }
 
+bool infix(std::size_t t) {
+  switch (t) {
+    case L::ADD: case L::SUB: case L::MUL: case L::DIV: case L::POW: case L::LT: case L::LE:
+    case L::GT: case L::GE: case L::EQ: case L::NE: case L::AND: case L::OR: case L::QUESTION:
+    case L::COLON: case L::DOT: return true;
+    default: return false;
+  }
+}
+
+bool starts_expression(std::size_t t) {
+  switch (t) {
+    case L::ID: case L::NUMBER: case L::TRUE: case L::FALSE: case L::SUM: case L::LPAREN:
+    case L::LBRACK: case L::SUB: case L::NOT: return true;
+    default: return false;
+  }
+}
+
 std::string expected_name(antlr4::Parser* p, std::size_t t) {
-  if (t == Token::EOF) return "the end of the statement";
+  if (t == Token::EOF || t == L::END) return "the end of the statement";
   switch (t) {
     case L::ID: return "a name";
     case L::NUMBER: return "a number";
@@ -82,8 +101,14 @@ ErrorStrategy::Site ErrorStrategy::site(antlr4::Parser* p, Token* off) {
   Site at;
   auto* stream = p->getTokenStream();
   std::size_t index = off->getTokenIndex();
-  if (index > 0 && index != INVALID_INDEX) at.prev = &s_.toks[gidx(stream->get(index - 1))];
-  at.at_end = off->getType() == Token::EOF;
+  while (index > 0 && index != INVALID_INDEX) {  // the previous token that is not a newline
+    Token* before = stream->get(--index);
+    if (before->getType() == L::END) break;  // the end of the previous statement
+    at.prev = &s_.toks[gidx(before)];
+    if (at.prev->type != L::NL) break;
+  }
+  if (at.prev && at.prev->type == L::NL) at.prev = nullptr;
+  at.at_end = off->getType() == Token::EOF || off->getType() == L::END;
   at.tok = at.at_end ? chunk_->term : gidx(off);
   const Tok& t = s_.toks[at.tok];
   at.range = s_.range(t);
@@ -124,10 +149,23 @@ std::string ErrorStrategy::message(antlr4::Parser* p, const antlr4::RecognitionE
       return std::string("expected '") + (closer == L::RPAREN ? ")" : "]") + "' to close '" +
              std::string(s_.text_of(o)) + "' opened at " + position(o);
   }
+  // SLL prediction ends an expression before an operator with nothing after it: the error
+  // then shows at the operator.
+  auto* stream = p->getTokenStream();
+  if (!at.at_end && infix(static_cast<std::size_t>(t.type)) &&
+      !starts_expression(stream->get(e.getOffendingToken()->getTokenIndex() + 1)->getType())) {
+    at.range = s_.after(t);
+    return std::string(t.type == L::DOT ? "expected a name after " : "expected an expression after ") + shown;
+  }
   if (only_terminators(expected)) return "expected a newline or ';' after the statement";
   auto* ctx = dynamic_cast<antlr4::ParserRuleContext*>(e.getCtx());
   if (ctx && ctx->getRuleIndex() == P::RuleStatement && ctx->getStart() == e.getOffendingToken())
     return "unexpected " + shown + " at the start of a statement";
+  if (ctx && ctx->getRuleIndex() == P::RulePairStmt && has(expected, L::COLON) &&
+      expected.size() == 1) {
+    if (!at.same_line()) at.range = at.after;
+    return "expected ': scalar', ': vector' or ': matrix' (the pair's result) after " + prev;
+  }
   std::string list = expected_list(p, expected);
   if (!list.empty()) {
     if (!at.same_line()) at.range = at.after;
@@ -140,7 +178,9 @@ void ErrorStrategy::recover(antlr4::Parser* p, std::exception_ptr e) {
   auto* ctx = p->getContext();
   std::size_t rule = ctx ? ctx->getRuleIndex() : std::size_t{P::RuleChunk};
   if (rule == P::RuleChunk || rule == P::RuleStatement) {
-    while (p->getCurrentToken()->getType() != Token::EOF) p->consume();
+    std::size_t type;
+    while ((type = p->getCurrentToken()->getType()) != Token::EOF && type != L::END) p->consume();
+    if (rule == P::RuleChunk && type == L::END) p->consume();
     return;
   }
   if (rule == P::RuleEquation || rule == P::RulePairItem || rule == P::RuleDomainEntry) {
@@ -161,13 +201,14 @@ void ErrorStrategy::recover_item(antlr4::Parser* p, antlr4::ParserRuleContext* c
     if (type == L::LBRACE) ++depth;
     if (type == L::RBRACE) --depth;
   }
-  if (here == start && p->getCurrentToken()->getType() != Token::EOF) {
+  std::size_t now = p->getCurrentToken()->getType();
+  if (here == start && now != Token::EOF && now != L::END) {
     if (p->getCurrentToken()->getType() == L::LBRACE) ++depth;
     p->consume();
   }
   for (;;) {
     std::size_t type = p->getCurrentToken()->getType();
-    if (type == Token::EOF) return;
+    if (type == Token::EOF || type == L::END) return;
     if (depth <= 0 && (type == L::NL || type == L::SEMI || type == L::RBRACE)) return;
     if (type == L::LBRACE) ++depth;
     if (type == L::RBRACE) --depth;

@@ -1,4 +1,5 @@
-// Lexing: the file's bytes → compact tokens (state.hpp), with the generated NtlLexer.
+// The reference lexer: the file's bytes → compact tokens (state.hpp) with the generated NtlLexer.
+// lex() (fast_lex.cpp) must agree with it; tests compare the two.
 #include <antlr4-runtime.h>
 
 #include "NtlLexer.h"
@@ -18,24 +19,9 @@ class ByteStream : public antlr4::ANTLRInputStream {
   }
 };
 
-// Line and column one past the end of text[start, stop) that begins at (line, col).
-void end_position(std::string_view text, Tok& t) {
-  t.end_line = t.line;
-  t.end_col = t.col;
-  for (std::uint32_t k = t.start; k < t.stop; ++k) {
-    if (text[k] == '\n' && k + 1 < t.stop) {
-      ++t.end_line;
-      t.end_col = 1;
-    } else {
-      ++t.end_col;
-    }
-  }
-  if (t.type == ntlgen::NtlLexer::NL) t.end_col = t.col + 1;  // a newline is one column wide
-}
-
 }  // namespace
 
-void lex(ParseState& state) {
+void lex_reference(ParseState& state) {
   ByteStream input(state.text);
   ntlgen::NtlLexer lexer(&input);
   lexer.removeErrorListeners();
@@ -59,7 +45,7 @@ void lex(ParseState& state) {
     tok.line = static_cast<std::uint32_t>(t->getLine());
     tok.col = static_cast<std::uint32_t>(t->getCharPositionInLine()) + 1;
     tok.hidden = t->getChannel() != antlr4::Token::DEFAULT_CHANNEL;
-    end_position(state.text, tok);
+    end_position(state.text, tok, ntlgen::NtlLexer::NL);
     state.toks.push_back(tok);
   }
 }

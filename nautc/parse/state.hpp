@@ -67,6 +67,23 @@ struct ParseState {
 
 /// Lexes `state.text` into `state.toks` (never fails: bad input becomes error tokens).
 void lex(ParseState& state);
+/// The same with the generated NtlLexer (slow; the reference lex() is tested against).
+void lex_reference(ParseState& state);
+
+/// Sets t.end_line/end_col from its text (a newline token is one column wide).
+inline void end_position(std::string_view text, Tok& t, int nl_type) {
+  t.end_line = t.line;
+  t.end_col = t.col;
+  for (std::uint32_t k = t.start; k < t.stop; ++k) {
+    if (text[k] == '\n' && k + 1 < t.stop) {
+      ++t.end_line;
+      t.end_col = 1;
+    } else {
+      ++t.end_col;
+    }
+  }
+  if (t.type == nl_type) t.end_col = t.col + 1;
+}
 /// Reports bad tokens, unbalanced brackets, too deep or too long statements; hides newlines
 /// inside brackets; fills Tok::bracket/brace/span and cuts the file into `state.chunks`.
 void prescan(ParseState& state);

@@ -1,5 +1,8 @@
 #include "sema/context.hpp"
 
+#include <algorithm>
+#include <tuple>
+
 #include "sema/kernels.hpp"
 
 namespace naut::sema {
@@ -12,20 +15,58 @@ std::string key(char kind, SourceRange r, const std::string& message) {
 }
 }  // namespace
 
-bool Context::error(SourceRange range, const std::string& message) {
-  if (!reported_.insert(key('e', range, message)).second) return false;
-  const bool limited = diags.at_limit();
-  diags.error(range, message);
-  return !limited;
-}
-
-bool Context::warning(SourceRange range, const std::string& message) {
-  if (!reported_.insert(key('w', range, message)).second) return false;
-  diags.warning(range, message);
+bool Context::add(Severity s, SourceRange range, const std::string& message) {
+  if (!reported_.insert(key(s == Severity::error ? 'e' : 'w', range, message)).second) return false;
+  Pending p;
+  p.severity = s;
+  p.range = range;
+  p.message = message;
+  pending_.push_back(std::move(p));
   return true;
 }
 
-void Context::note(SourceRange range, const std::string& message) { diags.note(range, message); }
+bool Context::error(SourceRange range, const std::string& message) {
+  return add(Severity::error, range, message);
+}
+
+bool Context::warning(SourceRange range, const std::string& message) {
+  return add(Severity::warning, range, message);
+}
+
+void Context::note(SourceRange range, const std::string& message) {
+  if (!pending_.empty()) pending_.back().notes.emplace_back(range, message);
+}
+
+void Context::error_at_file(const std::string& path, const std::string& message) {
+  if (!reported_.insert("f" + path + ":" + message).second) return;
+  Pending p;
+  p.file = path;
+  p.message = message;
+  pending_.push_back(std::move(p));
+}
+
+void Context::flush() {
+  auto order = [](const Pending& p) {
+    const bool located = p.file.empty() && p.range.valid();
+    return std::make_tuple(located ? 0 : 1, p.range.file, p.range.line, p.range.col);
+  };
+  std::stable_sort(pending_.begin(), pending_.end(),
+                   [&](const Pending& a, const Pending& b) { return order(a) < order(b); });
+  for (const auto& p : pending_) {
+    if (p.severity == Severity::error && diags.at_limit()) {
+      diags.error(p.range, p.message);  // records the "too many errors" note once
+      continue;
+    }
+    if (!p.file.empty())
+      diags.error_at_file(p.file, p.message);
+    else if (p.severity == Severity::error)
+      diags.error(p.range, p.message);
+    else
+      diags.warning(p.range, p.message);
+    for (const auto& [r, m] : p.notes) diags.note(r, m);
+  }
+  pending_.clear();
+}
 
 int Context::add_symbol(ast::Symbol symbol, int module, int order) {
   program.symbols.push_back(std::move(symbol));

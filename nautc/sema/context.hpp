@@ -70,7 +70,13 @@ class Context {
   /// checked once per call). Returns whether it was reported (attach notes only then).
   bool error(SourceRange range, const std::string& message);
   bool warning(SourceRange range, const std::string& message);
+  /// A note for the diagnostic reported last.
   void note(SourceRange range, const std::string& message);
+  /// An error about the whole file `path` (printed `PATH: error: …`).
+  void error_at_file(const std::string& path, const std::string& message);
+  /// Hands everything reported to `diags`, ordered by file and position (file-level errors
+  /// last), each diagnostic followed by its notes. Called once, at the end of analyze().
+  void flush();
 
   int add_symbol(ast::Symbol symbol, int module, int order);
   /// The Symbol for kernel name `name` (created on first use); -1 when it is not a kernel name.
@@ -82,6 +88,15 @@ class Context {
   SourceRange item_range(const void* node) const;
 
  private:
+  struct Pending {
+    Severity severity = Severity::error;
+    SourceRange range;
+    std::string message;
+    std::string file;  ///< error_at_file's path
+    std::vector<std::pair<SourceRange, std::string>> notes;
+  };
+  bool add(Severity s, SourceRange range, const std::string& message);
+  std::vector<Pending> pending_;
   std::set<std::string> reported_;
   std::map<std::string, int, std::less<>> kernels_;
 };

@@ -38,6 +38,7 @@ bool analyze(ast::Program& program, SourceManager& sources, Diagnostics& diags,
   sema::check_run_output(ctx);
   sema::check_radius(ctx);
   sema::check_usage(ctx);
+  ctx.flush();
   return !diags.has_errors();
 }
 

@@ -7,6 +7,7 @@
 #include "nrt/kernels.hpp"
 #include "nrt/math.hpp"
 #include "nrt/neighbours.hpp"
+#include "nrt/parallel.hpp"
 #include "nrt/reduce.hpp"
 #include "nrt/rng.hpp"
 #include "nrt/run.hpp"

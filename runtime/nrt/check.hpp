@@ -5,6 +5,7 @@
 /// Needs: tensor.hpp types or double. Guarantees: the answer does not depend on the thread
 /// count (the minimum index is taken), and works without -ffinite-math-only assumptions
 /// (a value x is finite iff x - x == 0).
+#include "nrt/parallel.hpp"
 #include "nrt/tensor.hpp"
 
 namespace nrt {
@@ -48,7 +49,7 @@ constexpr int tensor_size(const Mat<D>&) {
 template <class T>
 int first_nonfinite(const T* a, int n) {
   int bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) if (n > parallel_min)
   for (int i = 0; i < n; ++i)
     if (!is_finite(a[i]) && i < bad) bad = i;
   return bad < n ? bad : -1;

@@ -1,22 +1,27 @@
 #pragma once
 /// nrt::io — output writers and input readers of a case executable (compiled once into libnrt.a).
 ///
-/// Needs: plain arrays of doubles (no dimension templates); a field in D dimensions is stored
-/// unpadded: a scalar has 1 double per particle, a vector D, a matrix D*D (row-major).
+/// Needs: plain arrays of doubles (no dimension templates); a field in D dimensions is passed and
+/// returned unpadded: a scalar has 1 double per particle, a vector D, a matrix D*D (row-major).
 /// Guarantees:
-///   - writers never throw and never leave a partial file: they write PATH.tmp.<pid>, fsync and
-///     rename over PATH; on failure they remove the temporary and return an Error (earlier files stay);
-///   - readers never throw or crash on malformed input: they return an Error whose message names the
-///     file and, for text, the line ("points.xyz:12: expected 3 numbers, found 'abc'");
-///   - write -> read is exact to the bit (ASCII uses %.17g), for VTK ASCII, VTK binary and HDF5.
+///   - writers never throw and never leave a partial file: they write PATH.tmp.<pid>, fsync, rename
+///     over PATH and fsync the directory; on failure they remove the temporary and return an Error
+///     (earlier files stay intact);
+///   - readers never throw or crash on malformed input: they return an Error whose message names
+///     the file and, for text, the line ("points.xyz:12: expected a number, found 'abc'"), or the
+///     byte offset inside binary data ("s.vtk: byte 180: non-finite value in array 'POINTS'");
+///   - write -> read is exact to the bit for VTK ASCII (shortest round-trip decimal form, which is
+///     as exact as %.17g and shorter), VTK binary and HDF5, in 1, 2 and 3 dimensions.
 ///
-/// Names: `time`, `step`, `dim`, `output_index` are reserved for the snapshot's own metadata and `id`,
-/// `gid` for the particle arrays; runtime-state globals (`SnapshotView::state`) are stored with a `__`
-/// prefix and come back, prefix stripped, in `Snapshot::state`. Writers reject names that are empty,
-/// contain whitespace or non-printable characters, start with `__`, or collide with reserved names.
+/// Names (checked by every writer; an Error names the offender): field, global and state names
+/// are [A-Za-z0-9_.]+ and do not start with `__`; fields may not be called r, id or gid, globals
+/// not time or step, state entries not dim or output_index; no name twice. In the files, state
+/// entries carry a `__` prefix (next to the metadata `__dim`, `__output_index`) and come back,
+/// prefix stripped, in Snapshot::state.
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -105,21 +110,25 @@ std::optional<Error> ensure_directory(const std::string& dir);
 /// Writes `bytes` to `path` atomically (PATH.tmp.<pid>, fsync, rename, fsync of the directory).
 std::optional<Error> write_file_atomic(const std::string& path, std::string_view bytes);
 
-/// Legacy VTK 4.2 POLYDATA: POINTS (z=0 padded), one VERTEX per point, POINT_DATA with id, gid and
-/// every field, FIELD data with time, step, dim, output_index, every global and `__`state.
-/// ASCII with %.17g, or BINARY (big-endian). Atomic.
+/// Legacy VTK 4.2 POLYDATA (title "nauticle case NAME"): dataset FIELD data with time (double),
+/// step (vtktypeint64), __dim (int), __output_index (vtktypeint64), every global (components x 1
+/// double) and every state entry as __NAME; POINTS double (z=0 padded), one VERTEX per point;
+/// POINT_DATA as FIELD arrays: id (vtktypeint64), gid (int), every field (double, vectors padded to
+/// 3 components, matrices to 9 row-major). ASCII or BINARY (big-endian). Atomic.
 std::optional<Error> write_vtk(const std::string& path, const SnapshotView& snapshot, bool binary);
 
 /// A ParaView collection: entries are (time, file name relative to the .pvd). Atomic rewrite.
 std::optional<Error> write_pvd(const std::string& path,
                                const std::vector<std::pair<double, std::string>>& entries);
 
-/// An HDF5 series: CASE.h5 with a group per output ("step_000000": datasets r (n x 3), id, gid,
-/// each field (n, n x 3 or n x 9); attributes time, step, dim, output_index, n and one per global
-/// and `__`state entry) and CASE.xdmf beside it (XDMF 3 temporal collection, rewritten atomically
-/// after each append, listing only steps that are completely written and flushed).
+/// An HDF5 series: CASE.h5 with a group per output ("step_000000": datasets r (n x 3, padded), id
+/// (int64), gid (int32), each field (n, n x 3 or n x 9, padded); attributes time, step,
+/// __output_index, __dim, __case, one per global, __NAME per state entry, and __complete written
+/// last) plus /vertices_N (0..N-1, the polyvertex connectivity), and CASE.xdmf beside it (XDMF 3
+/// temporal collection, rewritten atomically after each append, listing only complete groups).
 /// The .h5 is closed between appends (open, write, close, fsync); a kill -9 during an append can
-/// damage the .h5 (HDF5 1.10 has no journal) but never the .xdmf. See io_hdf5.cpp.
+/// leave an incomplete group (ignored) or, at worst, damage the .h5 (HDF5 1.10 has no journal),
+/// never the .xdmf. See io_hdf5.cpp.
 class H5Series {
  public:
   H5Series() = default;
@@ -129,9 +138,9 @@ class H5Series {
   H5Series& operator=(H5Series&&) noexcept = default;
   ~H5Series() = default;
 
-  /// `h5_path` ends in .h5; the .xdmf is the same path with .xdmf. With `keep_existing` (restart) an
-  /// existing file is kept and appends replace groups from their output index on; otherwise the file
-  /// is created anew (truncating an old one).
+  /// `h5_path` ends in .h5; the .xdmf is the same path with .xdmf. With `keep_existing` (restart)
+  /// an existing file is kept and appends replace groups from their output index on; otherwise the
+  /// file is created anew (truncating an old one).
   std::optional<Error> open(const std::string& h5_path, bool keep_existing = false);
   /// Writes one output step and rewrites the .xdmf. Error if not open or on any HDF5 failure.
   std::optional<Error> append(const SnapshotView& snapshot);
@@ -141,15 +150,19 @@ class H5Series {
 
  private:
   std::string path_;
+  std::map<std::int64_t, std::string> grids_;  // output index -> its <Grid> in the .xdmf
 };
 
 /// Reads one of our snapshots back: .vtk (ASCII or binary) or .h5; for .h5, "file.h5:step_000010"
-/// picks a group, plain "file.h5" the last one. Exact to the bit. Located Error on anything malformed
-/// (non-finite or out-of-range numbers included).
+/// picks a group, plain "file.h5" the last complete one. Exact to the bit. Located Error on
+/// anything malformed (non-finite or out-of-range numbers included). Also reads foreign legacy
+/// POLYDATA (VTK 3.0-5.1, float or double, SCALARS/VECTORS/TENSORS or FIELD point data): missing
+/// metadata defaults to dim 3, time 0, step 0, id 0..n-1, gid 0; arrays named `r` are skipped.
 std::variant<Snapshot, Error> read_snapshot(const std::string& path);
 
 /// Points from a text file: one point a line, whitespace-separated columns, `#` starts a comment,
-/// blank lines skipped; exactly `dim` or 3 columns (the first `dim` are used).
+/// blank lines skipped, CR LF accepted; every line has exactly `dim` or exactly 3 columns (the same
+/// in the whole file; the first `dim` are used). A file without points is an Error.
 struct Points {
   std::vector<double> xyz;  // n * dim
   std::size_t n = 0;

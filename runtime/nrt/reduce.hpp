@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "nrt/math.hpp"
+#include "nrt/parallel.hpp"
 
 namespace nrt {
 
@@ -37,7 +38,7 @@ T reduce_chunks(int n, T init, F&& f, Op op) {
     return acc;
   }
   T* part = reduce_scratch<T>(chunks);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > parallel_min)
   for (int c = 0; c < chunks; ++c) {
     const int end = c == chunks - 1 ? n : (c + 1) * reduce_chunk;
     T acc = init;

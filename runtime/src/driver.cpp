@@ -154,11 +154,12 @@ int Driver::prepare() {
   if (auto e = out_.open(format, dir, info_.name, restarted_, sched_.out_index))
     return fail_user(e->message);
   rep_.emplace(isatty(2) != 0, opt_.quiet);
+  rep_->start(s_.t, s_.step, end_time_, info_.end_steps);
   if (!s_.check_all_finite("the initial values")) return numerical_failure(-1);
   if (!restarted_) {
-    sched_.next_out = s_.t;  // the initial output is due now
+    const bool scheduled = schedule_next_output();
     if (int rc = write_output(); rc != exit_ok) return rc;
-    if (!schedule_next_output()) return numerical_failure(-1);
+    if (!scheduled) return numerical_failure(-1);
   }
   return exit_ok;
 }
@@ -228,9 +229,11 @@ int Driver::advance(bool replay) {
   ++s_.step;
   if (!replay) particle_steps_ += n_before;
   if (hit && s_.t == sched_.next_out) {
+    // The next output time is part of the written state (a restart continues the schedule).
+    const bool scheduled = schedule_next_output();
     if (!replay)
       if (int rc = write_output(); rc != exit_ok) return rc;
-    if (!schedule_next_output()) return exit_numeric;
+    if (!scheduled) return exit_numeric;
   }
   return exit_ok;
 }

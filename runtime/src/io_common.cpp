@@ -42,13 +42,14 @@ bool valid_name(std::string_view name) {
 std::optional<Error> check_name(std::string_view path, std::string_view what, std::string_view name,
                                 std::set<std::string, std::less<>>& seen) {
   if (!valid_name(name))
-    return Error{fmt::format("cannot write '{}': invalid {} name '{}'", path, what, printable(name))};
+    return Error{
+        fmt::format("cannot write '{}': invalid {} name '{}'", path, what, printable(name))};
   if (name.starts_with("__"))
     return Error{fmt::format("cannot write '{}': {} name '{}' starts with '__' (reserved)", path,
                              what, name)};
   if (!seen.emplace(name).second)
-    return Error{fmt::format("cannot write '{}': {} name '{}' is reserved or used twice", path,
-                             what, name)};
+    return Error{
+        fmt::format("cannot write '{}': {} name '{}' is reserved or used twice", path, what, name)};
   return std::nullopt;
 }
 
@@ -156,8 +157,10 @@ bool AtomicFile::flush() {
   while (error_ == 0 && done < buffer_.size()) {
     const ssize_t put = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
     if (put < 0 && errno == EINTR) continue;
-    if (put <= 0) error_ = put < 0 ? errno : EIO;
-    else done += static_cast<std::size_t>(put);
+    if (put <= 0)
+      error_ = put < 0 ? errno : EIO;
+    else
+      done += static_cast<std::size_t>(put);
   }
   buffer_.clear();
   return error_ == 0;
@@ -177,7 +180,9 @@ std::optional<Error> AtomicFile::commit() {
 
 void sync_parent_directory(const std::string& path) {
   const auto slash = path.rfind('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string dir = slash == std::string::npos ? "."
+                          : slash == 0               ? "/"
+                                                     : path.substr(0, slash);
   const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return;
   (void)::fsync(fd);
@@ -214,7 +219,9 @@ std::string printable(std::string_view token) {
   return out;
 }
 
-void append_double(std::string& out, double v) { fmt::format_to(std::back_inserter(out), "{}", v); }
+void append_double(std::string& out, double v) {
+  fmt::format_to(std::back_inserter(out), "{}", v);
+}
 
 void append_be64(std::string& out, std::uint64_t v) {
   for (int shift = 56; shift >= 0; shift -= 8) out += static_cast<char>((v >> shift) & 0xff);
@@ -277,11 +284,15 @@ const T* find_named(const std::vector<T>& items, std::string_view name) {
 }
 }  // namespace
 
-const Array* Snapshot::find_field(std::string_view name) const { return find_named(fields, name); }
+const Array* Snapshot::find_field(std::string_view name) const {
+  return find_named(fields, name);
+}
 const Global* Snapshot::find_global(std::string_view name) const {
   return find_named(globals, name);
 }
-const Global* Snapshot::find_state(std::string_view name) const { return find_named(state, name); }
+const Global* Snapshot::find_state(std::string_view name) const {
+  return find_named(state, name);
+}
 
 std::string step_name(std::int64_t output_index, std::string_view extension) {
   return fmt::format("step_{:06d}{}", output_index, extension);
@@ -294,12 +305,13 @@ std::optional<Error> ensure_directory(const std::string& dir) {
     pos = dir.find('/', pos);
     const std::string prefix = dir.substr(0, pos);
     if (::mkdir(prefix.c_str(), 0755) != 0 && errno != EEXIST)
-      return Error{fmt::format("cannot create output directory '{}': {}", dir, detail::errno_text(errno))};
+      return Error{
+          fmt::format("cannot create output directory '{}': {}", dir, detail::errno_text(errno))};
     if (pos == std::string::npos) break;
   }
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    return Error{fmt::format("cannot create output directory '{}': {}", dir,
-                             detail::errno_text(ENOTDIR))};
+    return Error{
+        fmt::format("cannot create output directory '{}': {}", dir, detail::errno_text(ENOTDIR))};
   return std::nullopt;
 }
 

@@ -21,7 +21,8 @@ std::optional<Error> check_snapshot(const SnapshotView& s, std::string_view path
 /// Whole file contents; Error "cannot open 'x': No such file or directory", "... Is a directory".
 std::variant<std::string, Error> read_whole_file(const std::string& path);
 
-/// Error unless `path` is an existing regular file we can open: the same messages as read_whole_file.
+/// Error unless `path` is an existing regular file we can open: the same messages as
+/// read_whole_file.
 std::optional<Error> check_readable(const std::string& path);
 
 /// A file written atomically: data goes to PATH.tmp.<pid> through a buffer; commit() fsyncs and

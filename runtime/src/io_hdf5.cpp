@@ -84,9 +84,9 @@ bool write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
                    const void* data, hsize_t rows, hsize_t cols) {
   const hsize_t dims[2] = {rows, cols};
   H5 space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
-  H5 set(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                    H5P_DEFAULT),
-         H5Dclose);
+  H5 set(
+      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+      H5Dclose);
   static const double dummy = 0;
   return set && H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                          rows == 0 ? &dummy : data) >= 0;
@@ -119,8 +119,8 @@ std::map<std::int64_t, std::string> step_groups(hid_t file) {
     const std::string_view s(name);
     if (s.size() > 5 && s.starts_with("step_") &&
         s.find_first_not_of("0123456789", 5) == std::string_view::npos && s.size() < 24) {
-      (*static_cast<std::map<std::int64_t, std::string>*>(data))[std::stoll(std::string(s.substr(5)))] =
-          std::string(s);
+      (*static_cast<std::map<std::int64_t, std::string>*>(
+          data))[std::stoll(std::string(s.substr(5)))] = std::string(s);
     }
     return 0;
   };
@@ -144,8 +144,8 @@ bool write_step_arrays(hid_t group, const SnapshotView& s) {
     for (std::size_t k = 0; k < n; ++k)
       detail::pad_tuple(a.data + k * static_cast<std::size_t>(a.dim_components), a.components,
                         s.dim, padded.data() + k * width);
-    ok = write_dataset(group, std::string(a.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE,
-                       padded.data(), n, width == 1 ? 0 : width);
+    ok = write_dataset(group, std::string(a.name), H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, padded.data(),
+                       n, width == 1 ? 0 : width);
   }
   return ok;
 }
@@ -272,7 +272,8 @@ bool is_complete(const std::map<std::string, AttrValue>& attrs) {
          it->second.ints[0] == 1;
 }
 
-void append_grid_attribute(std::string& xml, const std::string& name, const std::vector<double>& v) {
+void append_grid_attribute(std::string& xml, const std::string& name,
+                           const std::vector<double>& v) {
   xml += fmt::format(
       "        <Attribute Name=\"{}\" AttributeType=\"Scalar\" Center=\"Grid\">\n"
       "          <DataItem Dimensions=\"1 {}\" NumberType=\"Float\" Precision=\"8\" "
@@ -327,16 +328,14 @@ std::string grid_xml(hid_t file, const std::string& h5, const std::string& name)
   return xml + "      </Grid>\n";
 }
 
-std::optional<Error> write_xdmf(const std::string& h5_path) {
-  H5 file = open_file(h5_path, H5F_ACC_RDONLY);
-  if (!file) return Error{fmt::format("cannot read '{}': not an HDF5 file", h5_path)};
-  const std::string h5 = base_name(h5_path);
+/// The .xdmf for the grids of a series (index -> <Grid> text, empty for unusable groups).
+std::optional<Error> write_xdmf(const std::string& h5_path,
+                                const std::map<std::int64_t, std::string>& grids) {
   std::string xml =
       "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n  <Domain>\n"
       "    <Grid Name=\"series\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (const auto& [index, name] : step_groups(file.get())) xml += grid_xml(file.get(), h5, name);
+  for (const auto& [index, grid] : grids) xml += grid;
   xml += "    </Grid>\n  </Domain>\n</Xdmf>\n";
-  file.reset();
   return write_file_atomic(xdmf_path_of(h5_path), xml);
 }
 
@@ -347,7 +346,8 @@ std::optional<Error> H5Series::open(const std::string& h5_path, bool keep_existi
   path_.clear();
   if (keep_existing && ::access(h5_path.c_str(), F_OK) == 0) {
     if (!open_file(h5_path, H5F_ACC_RDWR))
-      return Error{fmt::format("cannot open '{}' for appending: not a writable HDF5 file", h5_path)};
+      return Error{
+          fmt::format("cannot open '{}' for appending: not a writable HDF5 file", h5_path)};
   } else {
     const std::string tmp = fmt::format("{}.tmp.{}", h5_path, ::getpid());
     H5 file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
@@ -361,7 +361,12 @@ std::optional<Error> H5Series::open(const std::string& h5_path, bool keep_existi
     }
     detail::sync_parent_directory(h5_path);
   }
-  if (auto e = write_xdmf(h5_path)) return e;
+  grids_.clear();
+  if (H5 file = open_file(h5_path, H5F_ACC_RDONLY)) {
+    for (const auto& [index, name] : step_groups(file.get()))
+      grids_[index] = grid_xml(file.get(), base_name(h5_path), name);
+  }
+  if (auto e = write_xdmf(h5_path, grids_)) return e;
   path_ = h5_path;
   return std::nullopt;
 }
@@ -372,24 +377,33 @@ std::optional<Error> H5Series::append(const SnapshotView& s) {
   Quiet quiet;
   H5 file = open_file(path_, H5F_ACC_RDWR);
   if (!file) return Error{fmt::format("cannot write '{}': not a writable HDF5 file", path_)};
-  for (const auto& [index, name] : step_groups(file.get()))
-    if (index >= s.output_index) H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT);
   const std::string name = step_name(s.output_index);
+  for (auto it = grids_.lower_bound(s.output_index); it != grids_.end(); it = grids_.erase(it))
+    H5Ldelete(file.get(), step_name(it->first).c_str(), H5P_DEFAULT);
+  if (H5Lexists(file.get(), name.c_str(), H5P_DEFAULT) > 0)
+    H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT);
   bool ok = ensure_vertices(file.get(), s.n);
+  std::string grid;
   if (ok) {
     H5 group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
     ok = group && write_step_arrays(group.get(), s) && write_step_attributes(group.get(), s);
     group.reset();
+    if (ok) grid = grid_xml(file.get(), base_name(path_), name);
     if (!ok) H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT);
   }
   ok = H5Fflush(file.get(), H5F_SCOPE_GLOBAL) >= 0 && file.reset() && ok;
-  if (!ok) return Error{fmt::format("cannot write '{}': HDF5 failed writing group '{}'", path_, name)};
+  if (!ok)
+    return Error{fmt::format("cannot write '{}': HDF5 failed writing group '{}'", path_, name)};
   if (const int err = detail::sync_file(path_))
     return Error{fmt::format("cannot write '{}': {}", path_, detail::errno_text(err))};
-  return write_xdmf(path_);
+  grids_[s.output_index] = std::move(grid);
+  return write_xdmf(path_, grids_);
 }
 
-void H5Series::close() { path_.clear(); }
+void H5Series::close() {
+  path_.clear();
+  grids_.clear();
+}
 
 // ---- the reader ---------------------------------------------------------------------------------
 
@@ -404,8 +418,7 @@ bool read_dataset(hid_t group, const std::string& name, hid_t mem_type, std::vec
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
   if (count < 0) return false;
   out.resize(static_cast<std::size_t>(count));
-  return count == 0 ||
-         H5Dread(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0;
+  return count == 0 || H5Dread(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0;
 }
 
 class H5Reader {
@@ -429,7 +442,8 @@ class H5Reader {
   std::string where_;
 };
 
-std::optional<Error> H5Reader::metadata(Snapshot& s, const std::map<std::string, AttrValue>& attrs) {
+std::optional<Error> H5Reader::metadata(Snapshot& s,
+                                        const std::map<std::string, AttrValue>& attrs) {
   auto integer = [&](const char* name, std::int64_t& out) -> std::optional<Error> {
     const auto it = attrs.find(name);
     if (it == attrs.end() || !it->second.integer || it->second.ints.size() != 1)
@@ -535,8 +549,10 @@ std::variant<Snapshot, Error> read_h5(const std::string& path, const std::string
   H5 group(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
   if (!group) return Error{fmt::format("{}: '{}' is not a group", path, printable(name))};
   if (!is_complete(read_attributes(group.get())))
-    return Error{fmt::format("{}:{}: incomplete output step (the run was interrupted while "
-                             "writing it)", path, name)};
+    return Error{
+        fmt::format("{}:{}: incomplete output step (the run was interrupted while "
+                    "writing it)",
+                    path, name)};
   Snapshot s;
   if (auto e = H5Reader(path, group.get(), path + ":" + name).run(s)) return *e;
   return s;

@@ -56,7 +56,8 @@ std::optional<std::string> point_line(std::string_view line, int dim, std::size_
 }  // namespace
 
 std::variant<Points, Error> read_points(const std::string& path, int dim) {
-  if (dim < 1 || dim > 3) return Error{fmt::format("{}: dimension {} (expected 1, 2 or 3)", path, dim)};
+  if (dim < 1 || dim > 3)
+    return Error{fmt::format("{}: dimension {} (expected 1, 2 or 3)", path, dim)};
   auto file = detail::read_whole_file(path);
   if (auto* e = std::get_if<Error>(&file)) return *e;
   const std::string_view text = std::get<std::string>(file);
@@ -67,7 +68,8 @@ std::variant<Points, Error> read_points(const std::string& path, int dim) {
     const std::size_t end = std::min(text.find('\n', pos), text.size());
     std::string_view line = text.substr(pos, end - pos);
     pos = end + 1;
-    if (const auto hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+    if (const auto hash = line.find('#'); hash != std::string_view::npos)
+      line = line.substr(0, hash);
     if (auto message = point_line(line, dim, columns, first_line, line_no, points.xyz))
       return Error{fmt::format("{}:{}: {}", path, line_no, *message)};
   }

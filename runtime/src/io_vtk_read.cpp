@@ -103,7 +103,8 @@ std::optional<TypeInfo> type_info(std::string_view type) {
   if (t == "unsigned_short") return TypeInfo{2, true, false};
   if (t == "char") return TypeInfo{1, true, true};
   if (t == "unsigned_char" || t == "bit") return TypeInfo{t == "bit" ? 0 : 1, true, false};
-  if (t == "long" || t == "unsigned_long" || t == "vtkidtype") return TypeInfo{0, true, t != "unsigned_long"};
+  if (t == "long" || t == "unsigned_long" || t == "vtkidtype")
+    return TypeInfo{0, true, t != "unsigned_long"};
   return std::nullopt;
 }
 
@@ -191,14 +192,14 @@ std::optional<Error> VtkReader::ascii_value(RawArray& a, TypeInfo type) {
   const auto v = parse_double(t, out_of_range);
   if (out_of_range) return fail("number out of range in array '{}': '{}'", a.name, printable(t));
   if (!v) return fail("expected a number in array '{}', found '{}'", a.name, printable(t));
-  if (!std::isfinite(*v))
-    return fail("non-finite value in array '{}': '{}'", a.name, printable(t));
+  if (!std::isfinite(*v)) return fail("non-finite value in array '{}': '{}'", a.name, printable(t));
   a.reals.push_back(*v);
   return std::nullopt;
 }
 
 std::optional<Error> VtkReader::binary_values(RawArray& a, TypeInfo type, std::size_t total) {
-  if (type.bytes == 0) return fail("array '{}': this type cannot be read from a BINARY file", a.name);
+  if (type.bytes == 0)
+    return fail("array '{}': this type cannot be read from a BINARY file", a.name);
   in_.start_binary();
   const std::size_t need = total * static_cast<std::size_t>(type.bytes);
   const char* p = in_.bytes(need);
@@ -405,10 +406,12 @@ std::optional<Error> VtkReader::assemble(Snapshot& s) {
   for (std::size_t k = 0; k < s.n; ++k) s.id[k] = static_cast<std::int64_t>(k);
   for (const RawArray& a : point_arrays_) {
     for (const Array& f : s.fields)
-      if (f.name == a.name) return Error{fmt::format("{}: point array '{}' appears twice", path_, a.name)};
+      if (f.name == a.name)
+        return Error{fmt::format("{}: point array '{}' appears twice", path_, a.name)};
     if (a.name == "id" || a.name == "gid") {
       if (a.components != 1 || !a.integer)
-        return Error{fmt::format("{}: point array '{}' must hold one integer per point", path_, a.name)};
+        return Error{
+            fmt::format("{}: point array '{}' must hold one integer per point", path_, a.name)};
       for (std::size_t k = 0; k < s.n; ++k) {
         const std::int64_t v = a.ints[k];
         if (a.name == "id") {

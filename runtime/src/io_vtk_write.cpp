@@ -47,8 +47,10 @@ class VtkOut {
     for (std::size_t k = 0; k < count; ++k) {
       const std::int64_t v = value(k);
       if (binary_) {
-        if (bytes == 8) detail::append_be64(out_, static_cast<std::uint64_t>(v));
-        else detail::append_be32(out_, static_cast<std::uint32_t>(v));
+        if (bytes == 8)
+          detail::append_be64(out_, static_cast<std::uint64_t>(v));
+        else
+          detail::append_be32(out_, static_cast<std::uint32_t>(v));
       } else {
         fmt::format_to(std::back_inserter(out_), "{}", v);
         out_ += (k + 1) % static_cast<std::size_t>(per_line) == 0 ? '\n' : ' ';
@@ -123,11 +125,20 @@ std::string xml_escape(std::string_view text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;

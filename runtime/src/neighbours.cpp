@@ -135,7 +135,9 @@ int Neighbours<D>::build_ghosts(const Vec<D>* r, int n) {
     for (int a = D - 1; a >= 0; --a) {
       const int k = rest / stride_[a] - 1;  // interior coordinate of the source
       rest %= stride_[a];
-      const unsigned choice = (ghost_op_[g] >> (2 * a)) & 3u;
+      unsigned choice = (ghost_op_[g] >> (2 * a)) & 3u;
+      // A periodic image of a low-face particle lies beyond the high face, and vice versa.
+      if (choice != 0 && dom_.boundary[a] == Boundary::periodic) choice ^= 3u;
       const int kk = choice == 1 ? -1 : choice == 2 ? n_cells_[a] : k;
       c += (kk + 1) * stride_[a];
     }

@@ -6,9 +6,32 @@ endif()
 
 # A hand-written case, built like a generated one: one source, the runtime headers, libnrt.
 function(nrt_hand_case name)
-  add_executable(${name} ${name}.cpp)
+  set(src ${name}.cpp)
+  if(name STREQUAL "hand_case_par")
+    set(src hand_case.cpp)
+  endif()
+  add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE nrt)
   target_compile_definitions(${name} PRIVATE NAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   naut_warnings(${name})
+  if(name STREQUAL "hand_case_par")
+    target_compile_definitions(${name} PRIVATE NRT_PARALLEL_MIN=0 NRT_PARALLEL_MIN_PAIR=0)
+  endif()
 endfunction()
 nrt_hand_case(hand_case)
+nrt_hand_case(hand_freefall)
+nrt_hand_case(hand_ghosts)
+# The same DEM-like case with every loop forced parallel (for the 1-vs-2-threads test).
+nrt_hand_case(hand_case_par)
+
+# Pure runtime tests (headers + libnrt), no executables run.
+naut_gtest(test_rt_core unit
+  SOURCES tensor_test.cpp kernels_test.cpp rng_reduce_test.cpp neighbours_test.cpp
+  DEPS nrt)
+
+# The executables' contract, on the hand cases (run as child processes).
+naut_gtest(test_rt_e2e e2e SOURCES e2e_test.cpp DEPS nrt)
+target_compile_definitions(test_rt_e2e PRIVATE
+  HAND_CASE="$<TARGET_FILE:hand_case>" HAND_CASE_PAR="$<TARGET_FILE:hand_case_par>"
+  HAND_FREEFALL="$<TARGET_FILE:hand_freefall>" HAND_GHOSTS="$<TARGET_FILE:hand_ghosts>")
+add_dependencies(test_rt_e2e hand_case hand_case_par hand_freefall hand_ghosts)

@@ -124,7 +124,7 @@ struct Case {
       s.refresh(P.v);
       const double k = G.k;
       constexpr double within = 2 * R, within2 = within * within;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > nrt::parallel_min_pair)
       for (int i = 0; i < n; ++i) {
         const V ri = P.r[i], vi = P.v[i];
         V acc{};
@@ -147,13 +147,13 @@ struct Case {
     }
 
     // v = euler(v, a + g, dt) where gid == 0
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > nrt::parallel_min)
     for (int i = 0; i < n; ++i)
       if (P.gid[i] == 0) P.v[i] = nrt::euler(P.v[i], P.a[i] + g, s.dt);
     if (!s.finite(P.v, "the equation at hand_case.ntl:22", "v")) return nrt::Status::failed;
 
     // r = euler(r, v, dt) where gid == 0      [writing r: check, then confine + mark the grid]
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > nrt::parallel_min)
     for (int i = 0; i < n; ++i)
       if (P.gid[i] == 0) P.r[i] = nrt::euler(P.r[i], P.v[i], s.dt);
     if (!s.finite(P.r, "the equation at hand_case.ntl:23", "r")) return nrt::Status::failed;
@@ -180,7 +180,7 @@ struct Case {
     // probe: probe = t >= nan_at and id == 3 ? log(-1) : 0
     {
       const double t = s.t, nan_at = G.nan_at;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n2 > nrt::parallel_min)
       for (int i = 0; i < n2; ++i)
         P.probe[i] = (t >= nan_at && P.id[i] == 3) ? nrt::log(-1.0) : 0.0;
       if (!s.finite(P.probe, "equation 'probe' (hand_case.ntl:28)", "probe"))

@@ -70,12 +70,15 @@ class Declarer {
   void declare(const T&) {}
 
   void declare(const ast::Use& u) {
-    for (int k : ctx_.scope(m_).uses)
-      if (ctx_.scope(k).name == u.module.name) {
-        if (!ctx_.scope(m_).names.count(u.module.name))
-          add_name(u.module, {EntityKind::module, k, u.module.range});
-        return;
-      }
+    for (int k : ctx_.scope(m_).uses) {
+      if (ctx_.scope(k).name != u.module.name) continue;
+      const auto& names = ctx_.scope(m_).names;
+      auto it = names.find(u.module.name);
+      if (it != names.end() && it->second.kind == EntityKind::module && it->second.index == k)
+        return;  // a repeated `use` (load_modules warned)
+      if (is_free(u.module)) add_name(u.module, {EntityKind::module, k, u.module.range});
+      return;
+    }
   }
 
   void declare(const ast::GlobalDecl& g) {
@@ -114,7 +117,7 @@ class Declarer {
   }
 
   void declare(const ast::FnDecl& f) {
-    if (!check_name(f.name)) return;
+    if (!check_name(f.name) || !is_free(f.name)) return;
     ctx_.program.functions.push_back(&f);
     ctx_.function_module.push_back(m_);
     ctx_.function_used.push_back(false);
@@ -123,7 +126,7 @@ class Declarer {
   }
 
   void declare(const ast::PairDecl& p) {
-    if (!check_name(p.name)) return;
+    if (!check_name(p.name) || !is_free(p.name)) return;
     ctx_.program.pairs.push_back(&p);
     ctx_.pair_module.push_back(m_);
     ctx_.pair_used.push_back(false);
@@ -132,7 +135,7 @@ class Declarer {
   }
 
   void declare(const ast::ParticlesDecl& p) {
-    if (!check_name(p.name)) return;
+    if (!check_name(p.name) || !is_free(p.name)) return;
     add_name(p.name, {EntityKind::particle_set, sets_++, p.name.range});
   }
 
@@ -149,7 +152,6 @@ class Declarer {
   }
 
   void add_name(const ast::Ident& name, Entity e) {
-    if (!is_free(name)) return;
     ctx_.scopes[static_cast<std::size_t>(m_)].names[name.name] = e;
   }
 

@@ -70,12 +70,21 @@ class Instantiator {
     if (auto* r = std::get_if<ast::PairRef>(&e.node); r && r->symbol < 0) {
       if (int p = param_index(f.params, r->name); p >= 0) {
         const ast::Side side = r->side;
-        e = std::move(*ast::clone(*c.args[static_cast<std::size_t>(p)]));
-        to_side(e, side);
+        replace_at_side(e, *c.args[static_cast<std::size_t>(p)], side);
         return;
       }
     }
     for_each_child(e, [&](Expr& child) { substitute_fn(child, f, c); });
+  }
+
+  /// Replaces `X[side]` (e) by the argument of X at that side. A plain name argument takes the
+  /// place (and range) of `X[side]`, so messages about it point into the body.
+  void replace_at_side(Expr& e, const Expr& argument, ast::Side side) {
+    const SourceRange written = e.range;
+    e = std::move(*ast::clone(argument));
+    if (std::holds_alternative<ast::NameRef>(e.node) || std::holds_alternative<ast::PairRef>(e.node))
+      e.range = written;
+    to_side(e, side);
   }
 
   /// Turns the per-particle leaves of `e` into PairRefs at `side`.
@@ -110,7 +119,9 @@ class Instantiator {
       return;
     }
     for (auto& a : c.args) walk(*a, st);
-    for (auto& a : c.args) check_pure(*a, c.callee);
+    bool pure = true;
+    for (auto& a : c.args) pure = check_pure(*a, c.callee) && pure;
+    if (!pure) return;  // no instance: the errors are reported, nothing follows from them
     const int index = build_instance(c);
     ast::PairInstance& inst = ctx_.program.pair_instances[static_cast<std::size_t>(index)];
     std::vector<Expr*> body;
@@ -125,7 +136,7 @@ class Instantiator {
     if (plus) walk(*plus, inner);
   }
 
-  void check_pure(const Expr& e, const std::string& pair) {
+  bool check_pure(const Expr& e, const std::string& pair) {
     if (auto* c = std::get_if<ast::Call>(&e.node)) {
       std::string what;
       if (c->kind == ast::CallKind::reduction)
@@ -138,11 +149,13 @@ class Instantiator {
         what = "an integrator (" + c->builtin + ")";
       if (!what.empty()) {
         ctx_.error(e.range, "an argument of the pair interaction '" + pair + "' cannot contain " + what);
-        return;
+        return false;
       }
-      if (c->expansion) check_pure(*c->expansion, pair);
+      if (c->expansion && !check_pure(*c->expansion, pair)) return false;
     }
-    for_each_child(e, [&](const Expr& child) { check_pure(child, pair); });
+    bool pure = true;
+    for_each_child(e, [&](const Expr& child) { pure = check_pure(child, pair) && pure; });
+    return pure;
   }
 
   int build_instance(ast::Call& c) {
@@ -226,13 +239,24 @@ class Instantiator {
     const ast::Side side = r.side;
     const bool plain = s.part == Part::plus && side == ast::Side::i;
     if (r.symbol >= 0) {
-      if (plain) e.node = ast::NameRef{r.name, r.symbol};
+      if (plain) {
+        e.node = ast::NameRef{r.name, r.symbol};
+      } else if (s.part == Part::plus) {
+        ctx_.error(e.range, "'" + r.name + "[j]' cannot be used in the plus term: it is evaluated once per particle i");
+        e.node = ast::NameRef{r.name, r.symbol};
+      }
       return;
     }
     const int p = param_index(s.pair.params, r.name);
     if (p < 0) return;
-    e = std::move(*ast::clone(arg(s, p)));
-    if (!plain) to_side(e, side);
+    if (plain) {
+      e = std::move(*ast::clone(arg(s, p)));
+    } else if (s.part == Part::plus) {
+      ctx_.error(e.range, "'" + r.name + "[j]' cannot be used in the plus term: it is evaluated once per particle i");
+      e = std::move(*ast::clone(arg(s, p)));
+    } else {
+      replace_at_side(e, arg(s, p), side);
+    }
   }
 
   Context& ctx_;

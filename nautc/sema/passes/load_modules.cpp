@@ -99,9 +99,9 @@ class Loader {
     bool on = false;
     for (int m : stack_) {
       on = on || m == target;
-      if (on) chain += "'" + ctx_.scope(m).name + "' uses ";
+      if (on) chain += (chain.empty() ? "'" : ", which uses '") + ctx_.scope(m).name + "'";
     }
-    chain += "'" + ident.name + "'";
+    chain += ", which uses '" + ident.name + "' again";
     ctx_.error(ident.range, "modules use each other in a cycle: " + chain);
   }
 

@@ -226,16 +226,28 @@ Limit limit_for(const Context& ctx, const Site& s) {
   return {};
 }
 
-void check_limit(Context& ctx, const Expr& e, const Limit& l) {
+/// Whether `e` is a call the walker already reported as not allowed under `r`.
+bool already_reported(const Expr& e, const Rules& r) {
+  auto* c = std::get_if<ast::Call>(&e.node);
+  if (!c) return false;
+  if (c->kind == ast::CallKind::reduction) return !r.reductions;
+  if (c->kind == ast::CallKind::pair) return !r.pairs;
+  return c->kind == ast::CallKind::builtin && c->builtin == "rand" && !r.rand;
+}
+
+void check_limit(Context& ctx, const Expr& e, const Limit& l, const Rules& r) {
   if (!e.type.known() || e.type.locality <= l.limit) return;
   const Expr* c = culprit(e, l.limit);
+  if (already_reported(*c, r)) return;
   ctx.error(c->range, l.head + ", but " + describe_culprit(ctx, *c) + l.tail);
 }
 
-void check_where(Context& ctx, const Site& s) {
+void check_where(Context& ctx, const Site& s, const Rules& r) {
   const int lhs = ctx.equation_lhs[static_cast<std::size_t>(s.equation)];
   if (lhs < 0 || ctx.program.symbols[static_cast<std::size_t>(lhs)].kind != ast::SymbolKind::var) return;
-  check_limit(ctx, *s.where, {Locality::global, "the condition of an equation for var '" + s.label + "' must be global", ""});
+  check_limit(ctx, *s.where,
+              {Locality::global, "the condition of an equation for var '" + s.label + "' must be global", ""},
+              r);
 }
 
 }  // namespace
@@ -246,11 +258,11 @@ void check_locality(Context& ctx) {
     if (s.kind == SiteKind::boundary) continue;
     Rules r = rules_for(s);
     checker.walk(*s.expr, r);
-    check_limit(ctx, *s.expr, limit_for(ctx, s));
+    check_limit(ctx, *s.expr, limit_for(ctx, s), r);
     if (!s.where) continue;
     r.integrators = false;
     checker.walk(*s.where, r);
-    check_where(ctx, s);
+    check_where(ctx, s, r);
   }
 }
 

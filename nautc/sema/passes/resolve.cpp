@@ -10,7 +10,8 @@ namespace naut::sema {
 namespace {
 
 struct Local {
-  enum class Kind : std::uint8_t { param, let } kind = Kind::param;
+  /// hidden: a let seen from `within` or `plus`, where lets do not exist.
+  enum class Kind : std::uint8_t { param, let, hidden } kind = Kind::param;
   std::string name;
   SourceRange decl;
 };
@@ -43,14 +44,17 @@ class Resolver {
     locals_.clear();
     for (const auto& q : p.params) add_local(q, Local::Kind::param);
     const std::size_t params = locals_.size();
+    for (const auto& l : p.lets) locals_.push_back({Local::Kind::hidden, l.name.name, l.name.range});
+    part_ = "the interaction radius";
     if (p.within) expr(*p.within);
+    part_ = "the plus term";
+    if (p.plus) expr(*p.plus);
+    locals_.resize(params);
     for (auto& l : p.lets) {
       if (l.value) expr(*l.value);
       add_local(l.name, Local::Kind::let);
     }
     if (p.sum) expr(*p.sum);
-    locals_.resize(params);
-    if (p.plus) expr(*p.plus);
   }
 
  private:
@@ -73,6 +77,13 @@ class Resolver {
     for (auto it = locals_.rbegin(); it != locals_.rend(); ++it)
       if (it->name == name) return &*it;
     return nullptr;
+  }
+
+  /// Reports a let used where it does not exist; true when `l` is such a let.
+  bool hidden(const Local* l, SourceRange range) {
+    if (!l || l->kind != Local::Kind::hidden) return false;
+    ctx_.error(range, "'" + l->name + "' is a let of the pair body; it does not exist in " + part_);
+    return true;
   }
 
   void expr(ast::Expr& e) {
@@ -116,8 +127,8 @@ class Resolver {
       default: unknown(range, n, false); return -1;
     }
     const int k = l.entity.index;
-    if (!within_dimension(n, range) || !check_order(k, range)) return -1;
     sym(k).used = true;
+    if (!within_dimension(n, range) || !check_order(k, range)) return -1;
     return k;
   }
 
@@ -151,13 +162,15 @@ class Resolver {
   }
 
   void name(ast::Expr& e, ast::NameRef& n) {
-    if (local(n.name)) return;
+    const Local* l = local(n.name);
+    if (hidden(l, e.range) || l) return;
     n.symbol = value_symbol(n.name, e.range);
   }
 
   void pair_ref(ast::Expr& e, ast::PairRef& p) {
     const char* side = p.side == ast::Side::i ? "[i]" : "[j]";
     if (const Local* l = local(p.name)) {
+      if (hidden(l, e.range)) return;
       if (l->kind == Local::Kind::let)
         ctx_.error(e.range, "'" + p.name + "' is a let of this pair; write it without " + side);
       return;
@@ -165,8 +178,10 @@ class Resolver {
     const int k = value_symbol(p.name, e.range);
     if (k < 0) return;
     if (!is_per_particle_leaf(sym(k))) {
-      ctx_.error(e.range, "'" + p.name + "' is a " + kind_word(sym(k)) +
-                              ", not a per-particle value; write it without " + side);
+      const ast::Symbol& s = sym(k);
+      const std::string what = s.kind == ast::SymbolKind::builtin ? locality_name(s.type.locality)
+                                                                  : "a " + kind_word(s);
+      ctx_.error(e.range, "'" + p.name + "' is " + what + ", not a per-particle value; write it without " + side);
       return;
     }
     p.symbol = k;
@@ -220,6 +235,17 @@ class Resolver {
       ctx_.error(c.callee_range, "'" + c.callee + "' is not a function");
       return;
     }
+    if (auto dot = c.callee.find('.'); dot != std::string::npos) {
+      const std::string mod = c.callee.substr(0, dot), member = c.callee.substr(dot + 1);
+      if (const int u = used_module(ctx_, m_, mod); u >= 0) {
+        std::vector<std::string> candidates;
+        for (const auto& [n, en] : ctx_.scope(u).names)
+          if (en.kind == EntityKind::function || en.kind == EntityKind::pair) candidates.push_back(n);
+        ctx_.error(c.callee_range, "module '" + mod + "' has no function or pair '" + member + "'" +
+                                       did_you_mean(member, candidates));
+        return;
+      }
+    }
     unknown(c.callee_range, c.callee, true);
   }
 
@@ -255,6 +281,7 @@ class Resolver {
   Context& ctx_;
   int m_ = 0;
   int init_ = -1;
+  std::string part_;  ///< where hidden lets are being used, for messages
   std::vector<Local> locals_;
 };
 

@@ -259,18 +259,20 @@ Type Typer::vector_lit(ast::Expr& e, const ast::VectorLit& v) {
   if (!known || elems.empty()) return unknown(loc);
   const int n = static_cast<int>(elems.size());
   const bool rows = elems[0].shape == Shape::vector;
-  const char* what = rows ? "rows" : "components";
   for (std::size_t k = 0; k < elems.size(); ++k) {
     const Type t = elems[k];
-    if (rows ? (t.shape == Shape::vector && t.dim == n) : t.shape == Shape::scalar) continue;
-    return bad(*v.elems[k], rows ? "each row of a matrix must be a vector of " + std::to_string(n) +
-                                       " components, not " + a_shape(t)
+    if (rows ? t.shape == Shape::vector : t.shape == Shape::scalar) continue;
+    return bad(*v.elems[k], rows ? "each row of a matrix must be a vector, not " + a_shape(t)
                                  : "the components of a vector must be scalars, not " + a_shape(t));
   }
   if ((ctx_.dim_known && n != ctx_.dim) || n > 3)
-    return bad(e, std::string(rows ? "a matrix" : "a vector") + " has " + std::to_string(ctx_.dim) +
-                      " " + what + " in a " + std::to_string(ctx_.dim) + "-D case, but this one has " +
-                      std::to_string(n));
+    return bad(e, std::string(rows ? "a matrix has " : "a vector has ") + std::to_string(ctx_.dim) +
+                      (rows ? " rows" : " components") + " in a " + std::to_string(ctx_.dim) +
+                      "-D case, but this one has " + std::to_string(n));
+  for (std::size_t k = 0; rows && k < elems.size(); ++k)
+    if (elems[k].dim != n)
+      return bad(*v.elems[k], "each row of a matrix must have " + std::to_string(n) +
+                                  " components, not " + std::to_string(elems[k].dim));
   return rows ? Type::matrix(n, loc) : Type::vector(n, loc);
 }
 
@@ -315,16 +317,16 @@ void Typer::type_instance(int index) {
     if (w.known() && w.shape != Shape::scalar)
       bad(*inst.within, "the interaction radius must be a scalar, not " + a_shape(w));
   }
-  auto check = [&](ast::Expr* part, const char* what) {
+  auto check = [&](ast::Expr* part, const ast::ExprPtr& written, const char* what) {
     if (!part) return;
     const Type t = type(*part);
     if (!t.known() || t.same_shape(inst.result)) return;
-    if (ctx_.error(part->range, "pair '" + p.name.name + "' is declared " + shape_name(p.result) +
+    if (ctx_.error(written ? written->range : part->range, "pair '" + p.name.name + "' is declared " + shape_name(p.result) +
                                     ", but its " + what + " is " + a_shape(t)))
       ctx_.note(p.result_range, "the result shape is declared here");
   };
-  check(inst.sum.get(), "sum");
-  check(inst.plus.get(), "plus term");
+  check(inst.sum.get(), p.sum, "sum");
+  check(inst.plus.get(), p.plus, "plus term");
 }
 
 bool Typer::require(const ast::Expr& arg, Type t, Shape s, const std::string& who, const char* what) {

@@ -40,7 +40,7 @@ void set_dimensions(Context& ctx) {
   if (!found) {
     const std::string msg = "the case must start with 'dimensions N' (N = 1, 2 or 3)";
     if (items.empty())
-      ctx.diags.error_at_file(ctx.case_path(), msg);
+      ctx.error_at_file(ctx.case_path(), msg);
     else
       ctx.error(items.front().range, msg);
     return;
@@ -71,7 +71,7 @@ void single(Context& ctx, const char* word, const T*& slot, const ast::Item& ite
 }
 
 void missing(Context& ctx, bool absent, const std::string& message) {
-  if (absent) ctx.diags.error_at_file(ctx.case_path(), message);
+  if (absent) ctx.error_at_file(ctx.case_path(), message);
 }
 
 void collect_case_items(Context& ctx) {

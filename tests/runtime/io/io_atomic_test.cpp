@@ -59,10 +59,8 @@ TEST(Atomic, InvalidSnapshotsAreRefusedBeforeAnyFileExists) {
     std::string message;
   };
   const Bad cases[] = {
-      {[](Snapshot& s) { s.fields[0].name = "id"; },
-       "field name 'id' is reserved or used twice"},
-      {[](Snapshot& s) { s.fields[1].name = "rho"; },
-       "field name 'rho' is reserved or used twice"},
+      {[](Snapshot& s) { s.fields[0].name = "id"; }, "field name 'id' is reserved or used twice"},
+      {[](Snapshot& s) { s.fields[1].name = "rho"; }, "field name 'rho' is reserved or used twice"},
       {[](Snapshot& s) { s.fields[0].name = "my field"; }, "invalid field name 'my field'"},
       {[](Snapshot& s) { s.globals[0].name = "time"; },
        "global name 'time' is reserved or used twice"},
@@ -142,8 +140,8 @@ TEST(Directories, CreatesNestedAndReportsBlockers) {
   EXPECT_EQ(is_file->message,
             "cannot create output directory '" + dir.file("file") + "': Not a directory");
   if (::geteuid() != 0) {  // permissions do not stop root
-    std::filesystem::permissions(dir.file("a"), std::filesystem::perms::owner_read |
-                                                    std::filesystem::perms::owner_exec);
+    std::filesystem::permissions(
+        dir.file("a"), std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
     const auto denied = ensure_directory(dir.file("a/new"));
     ASSERT_TRUE(denied);
     EXPECT_EQ(denied->message,

@@ -24,7 +24,8 @@ std::vector<double> padded(const Array& a, int dim, std::size_t n) {
     for (int row = 0; row < (a.components == 9 ? 3 : 1); ++row) {
       const int width = a.components == 9 ? 3 : a.components;
       for (int c = 0; c < width; ++c) {
-        const bool inside = a.components == 1 || (a.components == 3 ? c < dim : row < dim && c < dim);
+        const bool inside =
+            a.components == 1 || (a.components == 3 ? c < dim : row < dim && c < dim);
         const std::size_t at = a.components == 9 ? static_cast<std::size_t>(row * dim + c)
                                                  : static_cast<std::size_t>(c);
         out.push_back(inside ? a.data[k * static_cast<std::size_t>(a.dim_components) + at] : 0.0);
@@ -38,7 +39,8 @@ std::vector<double> padded_points(const Snapshot& s) {
   std::vector<double> out;
   for (std::size_t k = 0; k < s.n; ++k)
     for (int c = 0; c < 3; ++c)
-      out.push_back(c < s.dim ? s.r[k * static_cast<std::size_t>(s.dim) + static_cast<std::size_t>(c)] : 0.0);
+      out.push_back(
+          c < s.dim ? s.r[k * static_cast<std::size_t>(s.dim) + static_cast<std::size_t>(c)] : 0.0);
   return out;
 }
 
@@ -144,7 +146,8 @@ TEST(Hdf5External, H5pyReadsCountsNamesAndValues) {
   H5Series series;
   ASSERT_EQ(series.open(dir.file("case.h5")), std::nullopt);
   ASSERT_EQ(series.append(s.view()), std::nullopt);
-  std::string py = fmt::format(R"(import sys, h5py
+  std::string py =
+      fmt::format(R"(import sys, h5py
 f = h5py.File('{}', 'r'); g = f['step_000042']; bad = []
 def check(what, got, want):
     if got != want: bad.append('%s: got %r, want %r' % (what, got, want))
@@ -158,9 +161,8 @@ check('g', [float(x) for x in g.attrs['g']], {})
 check('vertices', [int(x) for x in f['vertices_{}'][:]], list(range({})))
 print('\n'.join(bad)); sys.exit(1 if bad else 0)
 )",
-                               dir.file("case.h5"), py_list(padded_points(s)),
-                               fmt::join(s.id, ","), s.n, s.time, s.step,
-                               py_list({s.globals[1].value[0], s.globals[1].value[1]}), s.n, s.n);
+                  dir.file("case.h5"), py_list(padded_points(s)), fmt::join(s.id, ","), s.n, s.time,
+                  s.step, py_list({s.globals[1].value[0], s.globals[1].value[1]}), s.n, s.n);
   write_text(dir.file("check.py"), py);
   std::string out;
   EXPECT_EQ(run_python(dir.file("check.py"), out), 0) << out;

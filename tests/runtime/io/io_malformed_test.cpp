@@ -115,7 +115,9 @@ TEST_F(Malformed, SnapshotEmptyFile) {
 }
 
 TEST_F(Malformed, SnapshotBinaryGarbage) {
-  EXPECT_EQ(vtk_error(std::string("\x7f" "ELF\x02\x01\x01\0\0", 9)),
+  EXPECT_EQ(vtk_error(std::string("\x7f"
+                                  "ELF\x02\x01\x01\0\0",
+                                  9)),
             s() + ":1: not a legacy VTK file (expected '# vtk DataFile Version', found '?ELF" +
                 std::string(5, '?') + "')");
 }
@@ -136,7 +138,8 @@ TEST_F(Malformed, SnapshotNoPoints) {
 }
 
 TEST_F(Malformed, SnapshotUnknownSection) {
-  EXPECT_EQ(vtk_error(head() + "POINTS 1 double\n0 0 0\nBANANAS 3\n"), s() + ":7: unexpected 'BANANAS'");
+  EXPECT_EQ(vtk_error(head() + "POINTS 1 double\n0 0 0\nBANANAS 3\n"),
+            s() + ":7: unexpected 'BANANAS'");
 }
 
 // ---- read_snapshot: data ----------------------------------------------------------------------
@@ -165,19 +168,19 @@ TEST_F(Malformed, SnapshotPointDataCountMismatch) {
 
 TEST_F(Malformed, SnapshotFieldTupleMismatch) {
   EXPECT_EQ(vtk_error(head() + "POINTS 2 double\n0 0 0\n1 1 1\nPOINT_DATA 2\nFIELD FieldData 1\n"
-                                "p 1 3 double\n1 2 3\n"),
+                               "p 1 3 double\n1 2 3\n"),
             s() + ":10: array 'p' has 3 tuples, expected 2");
 }
 
 TEST_F(Malformed, SnapshotNanInField) {
   EXPECT_EQ(vtk_error(head() + "POINTS 2 double\n0 0 0\n1 1 1\nPOINT_DATA 2\nFIELD FieldData 1\n"
-                                "p 1 2 double\n1\nnan\n"),
+                               "p 1 2 double\n1\nnan\n"),
             s() + ":12: non-finite value in array 'p': 'nan'");
 }
 
 TEST_F(Malformed, SnapshotHugeNumberInField) {
   EXPECT_EQ(vtk_error(head() + "POINTS 1 double\n0 0 0\nPOINT_DATA 1\nFIELD FieldData 1\n"
-                                "p 1 1 double\n1e400\n"),
+                               "p 1 1 double\n1e400\n"),
             s() + ":10: number out of range in array 'p': '1e400'");
 }
 
@@ -188,19 +191,19 @@ TEST_F(Malformed, SnapshotUnknownType) {
 
 TEST_F(Malformed, SnapshotNonIntegerId) {
   EXPECT_EQ(vtk_error(head() + "POINTS 1 double\n0 0 0\nPOINT_DATA 1\nFIELD FieldData 1\n"
-                                "id 1 1 vtktypeint64\n1.5\n"),
+                               "id 1 1 vtktypeint64\n1.5\n"),
             s() + ":10: expected an integer in array 'id', found '1.5'");
 }
 
 TEST_F(Malformed, SnapshotGidOutOfRange) {
   EXPECT_EQ(vtk_error(head() + "POINTS 1 double\n0 0 0\nPOINT_DATA 1\nFIELD FieldData 1\n"
-                                "gid 1 1 vtktypeint64\n3000000000\n"),
+                               "gid 1 1 vtktypeint64\n3000000000\n"),
             s() + ": gid 3000000000 of point 0 is out of range");
 }
 
 TEST_F(Malformed, SnapshotTwoComponentArray) {
   EXPECT_EQ(vtk_error(head() + "POINTS 1 double\n0 0 0\nPOINT_DATA 1\nFIELD FieldData 1\n"
-                                "q 2 1 double\n1 2\n"),
+                               "q 2 1 double\n1 2\n"),
             s() + ": point array 'q' has 2 components (expected 1, 3 or 9)");
 }
 
@@ -218,7 +221,8 @@ TEST_F(Malformed, SnapshotNanInBinary) {
   std::string text = head("BINARY") + "POINTS 1 double\n";
   const std::size_t at = text.size() + 8;
   text += std::string(8, '\0') + "\x7f\xf8" + std::string(6, '\0') + std::string(8, '\0');
-  EXPECT_EQ(vtk_error(text), fmt::format("{}: byte {}: non-finite value in array 'POINTS'", s(), at));
+  EXPECT_EQ(vtk_error(text),
+            fmt::format("{}: byte {}: non-finite value in array 'POINTS'", s(), at));
 }
 
 TEST_F(Malformed, SnapshotTruncatedWrittenFilesNeverCrash) {

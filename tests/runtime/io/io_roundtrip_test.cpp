@@ -138,8 +138,9 @@ TEST(RoundTripHdf5, IncompleteGroupIsIgnoredAndReported) {
   ASSERT_EQ(error_of(last), "");
   EXPECT_EQ(std::get<Snapshot>(last).output_index, 42);
   EXPECT_EQ(error_of(read_snapshot(path + ":step_000050")),
-            path + ":step_000050: incomplete output step (the run was interrupted while "
-                   "writing it)");
+            path +
+                ":step_000050: incomplete output step (the run was interrupted while "
+                "writing it)");
 }
 
 TEST(RoundTripVtk, AsciiUsesShortestExactNumbers) {

@@ -40,8 +40,15 @@ class TempDir {
 
 /// Random finite doubles over the whole exponent range (subnormals included) plus special cases.
 inline double awkward_double(std::mt19937_64& rng, std::size_t k) {
-  static const double specials[] = {0.0, -0.0, 0.1, -1.0 / 3.0, 5e-324, 2.2250738585072014e-308,
-                                    1.7976931348623157e308, -1e-300, 123456789.123456789};
+  static const double specials[] = {0.0,
+                                    -0.0,
+                                    0.1,
+                                    -1.0 / 3.0,
+                                    5e-324,
+                                    2.2250738585072014e-308,
+                                    1.7976931348623157e308,
+                                    -1e-300,
+                                    123456789.123456789};
   if (k < std::size(specials)) return specials[k];
   for (;;) {
     const double v = std::bit_cast<double>(rng());
