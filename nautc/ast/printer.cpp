@@ -12,32 +12,57 @@ constexpr int prec_cond = 1, prec_not = 4, prec_neg = 8, prec_pow = 9, prec_atom
 
 int binary_prec(BinaryOp op) {
   switch (op) {
-    case BinaryOp::or_: return 2;
-    case BinaryOp::and_: return 3;
-    case BinaryOp::lt: case BinaryOp::le: case BinaryOp::gt: case BinaryOp::ge:
-    case BinaryOp::eq: case BinaryOp::ne: return 5;
-    case BinaryOp::add: case BinaryOp::sub: return 6;
-    case BinaryOp::mul: case BinaryOp::div: return 7;
-    case BinaryOp::pow: return prec_pow;
+    case BinaryOp::or_:
+      return 2;
+    case BinaryOp::and_:
+      return 3;
+    case BinaryOp::lt:
+    case BinaryOp::le:
+    case BinaryOp::gt:
+    case BinaryOp::ge:
+    case BinaryOp::eq:
+    case BinaryOp::ne:
+      return 5;
+    case BinaryOp::add:
+    case BinaryOp::sub:
+      return 6;
+    case BinaryOp::mul:
+    case BinaryOp::div:
+      return 7;
+    case BinaryOp::pow:
+      return prec_pow;
   }
   return 0;
 }
 
 const char* binary_text(BinaryOp op) {
   switch (op) {
-    case BinaryOp::add: return " + ";
-    case BinaryOp::sub: return " - ";
-    case BinaryOp::mul: return " * ";
-    case BinaryOp::div: return " / ";
-    case BinaryOp::pow: return " ^ ";
-    case BinaryOp::lt: return " < ";
-    case BinaryOp::le: return " <= ";
-    case BinaryOp::gt: return " > ";
-    case BinaryOp::ge: return " >= ";
-    case BinaryOp::eq: return " == ";
-    case BinaryOp::ne: return " != ";
-    case BinaryOp::and_: return " and ";
-    case BinaryOp::or_: return " or ";
+    case BinaryOp::add:
+      return " + ";
+    case BinaryOp::sub:
+      return " - ";
+    case BinaryOp::mul:
+      return " * ";
+    case BinaryOp::div:
+      return " / ";
+    case BinaryOp::pow:
+      return " ^ ";
+    case BinaryOp::lt:
+      return " < ";
+    case BinaryOp::le:
+      return " <= ";
+    case BinaryOp::gt:
+      return " > ";
+    case BinaryOp::ge:
+      return " >= ";
+    case BinaryOp::eq:
+      return " == ";
+    case BinaryOp::ne:
+      return " != ";
+    case BinaryOp::and_:
+      return " and ";
+    case BinaryOp::or_:
+      return " or ";
   }
   return " ? ";
 }
@@ -106,7 +131,13 @@ class Printer {
     out += r.side == Side::i ? "[i]" : "[j]";
   }
   void print(const Member& m, int) {
-    expr(*m.base, prec_atom, prec_atom);
+    if (std::holds_alternative<NumberLit>(m.base->node)) {  // `1.x` would read as `1.` `x`
+      out += '(';
+      expr(*m.base);
+      out += ')';
+    } else {
+      expr(*m.base, prec_atom, prec_atom);
+    }
     out += '.';
     out += m.member;
   }
@@ -157,9 +188,12 @@ namespace {
 
 const char* shape_word(Shape s) {
   switch (s) {
-    case Shape::vector: return "vector";
-    case Shape::matrix: return "matrix";
-    default: return "scalar";
+    case Shape::vector:
+      return "vector";
+    case Shape::matrix:
+      return "matrix";
+    default:
+      return "scalar";
   }
 }
 
@@ -223,7 +257,9 @@ class ModulePrinter {
     out += '\n';
   }
   void item(const GlobalDecl& g) {
-    out += g.kind == GlobalKind::const_ ? "const " : g.kind == GlobalKind::param ? "param " : "var ";
+    out += g.kind == GlobalKind::const_  ? "const "
+           : g.kind == GlobalKind::param ? "param "
+                                         : "var ";
     for (std::size_t k = 0; k < g.items.size(); ++k) {
       out += (k ? ", " : "") + g.items[k].name.name + " = ";
       expr(g.items[k].value);

@@ -49,17 +49,17 @@ int run_compile(int argc, char** argv) {
       "  nautc import CASE.xml -o CASE.ntl convert an original Nauticle XML case\n",
       "nautc"};
   CompileArgs a;
-  bool version = false;
+  bool version = false, no_native = false, no_fusion = false, no_line = false;
   app.add_option("CASE", a.input, "the .ntl case");
   app.add_option("-o,--output", a.output, "the executable to write (default: the case's name)");
   app.add_option("--emit-cpp", a.emit_cpp, "write the generated C++ to FILE");
   app.add_option("--emit-project", a.emit_project, "write a standalone CMake project to DIR");
   app.add_option("--opt", a.build.opt, "optimisation level (-O): 0, 1, 2, 3, s, fast, g")
       ->check(CLI::IsMember({"0", "1", "2", "3", "s", "fast", "g"}));
-  app.add_flag("--no-native", "do not compile for this machine's CPU (no -march=native)");
+  app.add_flag("--no-native", no_native, "do not compile for this machine's CPU (no -march=native)");
   app.add_flag("--debug", a.build.debug, "build with debug information (-g; -O0 unless --opt)");
-  app.add_flag("--no-fusion", "one loop per equation (no loop or pair-pass fusion)");
-  app.add_flag("--no-line", "no #line directives back to the .ntl source");
+  app.add_flag("--no-fusion", no_fusion, "one loop per equation (no loop or pair-pass fusion)");
+  app.add_flag("--no-line", no_line, "no #line directives back to the .ntl source");
   app.add_flag("-v,--verbose", a.build.verbose, "say what the build does (cache hits, commands)");
   app.add_flag("--version", version, "print the version and exit");
   try {
@@ -71,10 +71,10 @@ int run_compile(int argc, char** argv) {
     std::cout << "nautc " << NAUT_VERSION << "\n";
     return 0;
   }
-  a.build.native = app.count("--no-native") == 0;
+  a.build.native = !no_native;
   a.build.opt_given = app.count("--opt") > 0;
-  a.fusion = app.count("--no-fusion") == 0;
-  a.line_directives = app.count("--no-line") == 0;
+  a.fusion = !no_fusion;
+  a.line_directives = !no_line;
   if (a.input.empty()) {
     std::cerr << "nautc: error: no case given\n" << app.help();
     return 1;

@@ -250,6 +250,10 @@ void Importer::convert_globals() {
     g.items.push_back({ast::Ident{s.name, d.leaf->tag_range}, std::move(e)});
     globals_.push_back({std::move(g), d.leaf->tag_range, d.leaf->comments});
   }
+  const Symbol* dt = symbol("dt");
+  if (!dt || dt->kind != SymKind::variable)
+    note(xml_.variables.present ? xml_.variables.line : xml_.root_range.line,
+         "no `dt` declared: the default `var dt = 0.001` of .ntl applies (as in the original)");
 }
 
 void Importer::convert_fields() {

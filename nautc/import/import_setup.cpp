@@ -39,13 +39,6 @@ std::string trimmed(const std::string& s) {
   return b == std::string::npos ? "" : s.substr(b, e - b + 1);
 }
 
-std::string plain_source(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    if (c != ' ') out += c;
-  return out;
-}
-
 }  // namespace
 
 const std::optional<OExpr>& Importer::parsed(const Leaf& leaf) {
@@ -122,7 +115,10 @@ ExprPtr Importer::physical_bound(const Leaf& bound, const Tensor& cells, int axi
   if (n == 0) return make_number(0, "0", r);
   ExprPtr size = component(cell, *parsed(cell), axis, true);
   if (!size) return nullptr;
-  if (n == 1) return size;
+  if (auto* lit = std::get_if<ast::NumberLit>(&size->node))  // a literal cell size: the product
+    return number(n * lit->value, r);
+  if (n == 1 || n == -1)
+    return n == 1 ? std::move(size) : ast::make_expr(ast::Unary{ast::UnaryOp::neg, std::move(size)}, r);
   return times(number(n, r), std::move(size), r);
 }
 

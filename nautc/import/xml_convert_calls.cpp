@@ -292,6 +292,10 @@ ExprPtr Converter::kernel_arg(const OExpr& e, const FnInfo& f) {
 }
 
 std::optional<Converted> Converter::interaction(const OExpr& e, const FnInfo& f) {
+  if (f.only_dim != 0 && ctx_.dim != f.only_dim)
+    return error(e.name_range, "`" + e.text + "` is implemented (lib/" + std::string(f.module) +
+                                   ".ntl) for " + std::to_string(f.only_dim) +
+                                   "-dimensional cases only");
   std::vector<ExprPtr> args;
   std::vector<OShape> shapes;
   for (std::size_t k = 0; k < e.args.size(); ++k) {
@@ -305,7 +309,14 @@ std::optional<Converted> Converter::interaction(const OExpr& e, const FnInfo& f)
   if (std::find(ctx_.modules.begin(), ctx_.modules.end(), module) == ctx_.modules.end())
     ctx_.modules.push_back(module);
   if (!f.note.empty()) ctx_.note_once(std::string(f.note), e.range.line, std::string(f.note));
-  return value(make_call(module + "." + std::string(f.target), e.name_range, std::move(args),
+  std::string_view target = f.target;
+  if (ctx_.dim == 2 && !f.target_2d.empty()) target = f.target_2d;
+  OShape a = f.shape_arg < static_cast<int>(shapes.size()) ? shapes[f.shape_arg] : OShape::unknown;
+  bool other = (f.result == ResultRule::divergence && a == OShape::matrix) ||
+               ((f.result == ResultRule::gradient || f.result == ResultRule::square) &&
+                a == OShape::vector);
+  if (other && !f.variant.empty()) target = f.variant;
+  return value(make_call(module + "." + std::string(target), e.name_range, std::move(args),
                          e.range),
                interaction_shape(f, shapes, ctx_.dim));
 }

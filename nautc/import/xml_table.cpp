@@ -14,6 +14,9 @@ constexpr std::string_view no_eq = "has no .ntl equivalent";
 constexpr std::string_view form2016 = "belongs to the 2016 form, which the importer does not read";
 constexpr std::string_view later = "appears only in later (YAML-era) versions of the original";
 constexpr std::string_view sph_note = "";
+constexpr std::string_view dem_note =
+    "dem_l/dem_a: the original multiplied the friction by −F_n even when the normal force turned "
+    "attractive (reversing friction); lib/dem.ntl clips it at zero";
 
 // clang-format off
 /// THE mapping table. Interactions name the pair in lib/MODULE.ntl that implements them.
@@ -64,17 +67,17 @@ constexpr FnInfo table[] = {
     {"sph_x", 5, 5, K::interaction, "X", "sph", 3, R::like_arg, 0, sph_note},
     {"sph_i", 5, 5, K::interaction, "I", "sph", 3, R::square, 0,
      "the original's (X) sph_I used the kernel derivative instead of the kernel (a bug); "
-     ".ntl's sph.I uses the kernel"},
-    {"sph_g00", 5, 5, K::interaction, "G00", "sph", 3, R::gradient},
-    {"sph_g01", 5, 5, K::interaction, "G01", "sph", 3, R::gradient},
-    {"sph_g10", 5, 5, K::interaction, "G10", "sph", 3, R::gradient},
-    {"sph_g11", 5, 5, K::interaction, "G11", "sph", 3, R::gradient},
-    {"sph_g", 5, 5, K::interaction, "G", "sph", 3, R::gradient},
-    {"sph_d00", 5, 5, K::interaction, "D00", "sph", 3, R::divergence},
-    {"sph_d01", 5, 5, K::interaction, "D01", "sph", 3, R::divergence},
-    {"sph_d10", 5, 5, K::interaction, "D10", "sph", 3, R::divergence},
-    {"sph_d11", 5, 5, K::interaction, "D11", "sph", 3, R::divergence},
-    {"sph_d", 5, 5, K::interaction, "D", "sph", 3, R::divergence},
+     ".ntl's sph.I uses the kernel", "", "Iv"},
+    {"sph_g00", 5, 5, K::interaction, "G00", "sph", 3, R::gradient, 0, "", "", "G00v"},
+    {"sph_g01", 5, 5, K::interaction, "G01", "sph", 3, R::gradient, 0, "", "", "G01v"},
+    {"sph_g10", 5, 5, K::interaction, "G10", "sph", 3, R::gradient, 0, "", "", "G10v"},
+    {"sph_g11", 5, 5, K::interaction, "G11", "sph", 3, R::gradient, 0, "", "", "G11v"},
+    {"sph_g", 5, 5, K::interaction, "G", "sph", 3, R::gradient, 0, "", "", "Gv"},
+    {"sph_d00", 5, 5, K::interaction, "D00", "sph", 3, R::divergence, 0, "", "", "D00m"},
+    {"sph_d01", 5, 5, K::interaction, "D01", "sph", 3, R::divergence, 0, "", "", "D01m"},
+    {"sph_d10", 5, 5, K::interaction, "D10", "sph", 3, R::divergence, 0, "", "", "D10m"},
+    {"sph_d11", 5, 5, K::interaction, "D11", "sph", 3, R::divergence, 0, "", "", "D11m"},
+    {"sph_d", 5, 5, K::interaction, "D", "sph", 3, R::divergence, 0, "", "", "Dm"},
     {"sph_l0", 5, 5, K::interaction, "L0", "sph", 3, R::like_arg, 0},
     {"sph_l1", 6, 6, K::interaction, "L1", "sph", 4, R::like_arg, 1,
      "the original (X) took sph_L1's kernel index from its density argument (a bug); .ntl "
@@ -82,12 +85,17 @@ constexpr FnInfo table[] = {
     {"sph_l2", 5, 5, K::interaction, "L2", "sph", 3, R::like_arg, 0},
     {"sph_a", 5, 5, K::interaction, "A", "sph", 3, R::vector},
     {"sph_t", 6, 6, K::interaction, "T", "sph", 4, R::vector},
-    {"neighbors", 1, 1, K::interaction, "neighbors", "sph", -1, R::scalar},
-    {"dem_l", 7, 7, K::interaction, "l", "dem", -1, R::vector},
-    {"dem_a", 7, 7, K::interaction, "a", "dem", -1, R::torque},
+    {"neighbors", 1, 1, K::interaction, "neighbors", "sph", -1, R::scalar, 0,
+     "neighbors(R): the original counted d < R + ε, lib/sph.ntl counts d < R (a neighbour "
+     "exactly at R is no longer counted)"},
+    {"dem_l", 7, 7, K::interaction, "l", "dem", -1, R::vector, 0, dem_note, "l2d"},
+    {"dem_a", 7, 7, K::interaction, "a", "dem", -1, R::torque, 0, dem_note, "a2d"},
     {"sfm", 10, 10, K::interaction, "sfm", "sfm", -1, R::vector},
     {"nbody", 2, 2, K::interaction, "nbody", "gravity", -1, R::vector},
-    {"dvm", 2, 2, K::interaction, "dvm", "dvm", -1, R::vector},
+    {"dvm", 2, 2, K::interaction, "dvm", "dvm", -1, R::vector, 0,
+     "dvm: the original summed with the opposite sign of the usual Biot–Savart law (clockwise "
+     "for positive ω); lib/dvm.ntl uses the usual sign, so the induced velocities change sign",
+     "", "", 2},
     {"md", 3, 3, K::interaction, "md", "md", -1, R::vector},
     // no equivalent
     {"eigsys", 1, 1, K::none, "", "", -1, R::none, 0, no_eq},

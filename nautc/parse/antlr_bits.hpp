@@ -12,7 +12,9 @@ namespace naut::parse_detail {
 using P = ntlgen::NtlParser;
 
 /// The parser's tokens carry their index into ParseState::toks as their start index.
-inline std::size_t gidx(const antlr4::Token* t) { return t->getStartIndex(); }
+inline std::size_t gidx(const antlr4::Token* t) {
+  return t->getStartIndex();
+}
 
 /// Reports each syntax error once, in the user's words, and recovers at the next statement
 /// boundary: a failing block item (equation, pair-body line, domain entry) skips to the end of

@@ -14,23 +14,38 @@ namespace {
 
 ast::BinaryOp binary_op(std::size_t type) {
   switch (type) {
-    case P::ADD: return ast::BinaryOp::add;
-    case P::SUB: return ast::BinaryOp::sub;
-    case P::MUL: return ast::BinaryOp::mul;
-    case P::DIV: return ast::BinaryOp::div;
-    case P::POW: return ast::BinaryOp::pow;
-    case P::LT: return ast::BinaryOp::lt;
-    case P::LE: return ast::BinaryOp::le;
-    case P::GT: return ast::BinaryOp::gt;
-    case P::GE: return ast::BinaryOp::ge;
-    case P::EQ: return ast::BinaryOp::eq;
-    case P::NE: return ast::BinaryOp::ne;
-    case P::AND: return ast::BinaryOp::and_;
-    default: return ast::BinaryOp::or_;
+    case P::ADD:
+      return ast::BinaryOp::add;
+    case P::SUB:
+      return ast::BinaryOp::sub;
+    case P::MUL:
+      return ast::BinaryOp::mul;
+    case P::DIV:
+      return ast::BinaryOp::div;
+    case P::POW:
+      return ast::BinaryOp::pow;
+    case P::LT:
+      return ast::BinaryOp::lt;
+    case P::LE:
+      return ast::BinaryOp::le;
+    case P::GT:
+      return ast::BinaryOp::gt;
+    case P::GE:
+      return ast::BinaryOp::ge;
+    case P::EQ:
+      return ast::BinaryOp::eq;
+    case P::NE:
+      return ast::BinaryOp::ne;
+    case P::AND:
+      return ast::BinaryOp::and_;
+    default:
+      return ast::BinaryOp::or_;
   }
 }
 
-const ast::NameRef* as_name(const ExprPtr& e) { return std::get_if<ast::NameRef>(&e->node); }
+const ast::NameRef* as_name(const ExprPtr& e) {
+  return std::get_if<ast::NameRef>(&e->node);
+}
 
 }  // namespace
 

@@ -140,8 +140,7 @@ ast::ParticlesDecl Builder::particles(P::ParticlesStmtContext* c) {
   } else if (source == "file" || source == "snapshot") {
     out.source = source == "file" ? ast::SetSource::file : ast::SetSource::snapshot;
     if (!args || !args->STRING()) {
-      error(args ? args->getStart() : c->source,
-            source + "() takes a file name in double quotes");
+      error(args ? args->getStart() : c->source, source + "() takes a file name in double quotes");
       return out;
     }
     out.path = unescape(args->STRING()->getSymbol());
@@ -153,7 +152,8 @@ ast::ParticlesDecl Builder::particles(P::ParticlesStmtContext* c) {
   }
   if (c->gid) {
     if (text(c->gid) != "gid")
-      error(c->gid, "unexpected '" + text(c->gid) + "' after the particle source (expected "
+      error(c->gid, "unexpected '" + text(c->gid) +
+                        "' after the particle source (expected "
                         "'gid = N' or the end of the statement)");
     out.gid = expr(c->expr());
   }
@@ -277,8 +277,7 @@ void Builder::check_separated(const std::vector<ParseTree*>& children) {
     auto* rule = dynamic_cast<antlr4::ParserRuleContext*>(child);
     bool item = rule && !dynamic_cast<P::SepContext*>(rule) &&
                 !dynamic_cast<P::ExprContext*>(rule) && !dynamic_cast<P::IdListContext*>(rule);
-    if (item && open)
-      error(rule->getStart(), "expected a newline or ';' after the statement");
+    if (item && open) error(rule->getStart(), "expected a newline or ';' after the statement");
     if (rule || dynamic_cast<antlr4::tree::TerminalNode*>(child)) open = item;
   }
 }
@@ -318,7 +317,9 @@ std::optional<Shape> Builder::shape(Token* t) {
   return std::nullopt;
 }
 
-ast::Ident Builder::ident(Token* t) { return {text(t), range(t)}; }
+ast::Ident Builder::ident(Token* t) {
+  return {text(t), range(t)};
+}
 
 std::vector<ast::Ident> Builder::idents(P::IdListContext* c) {
   std::vector<ast::Ident> out;

@@ -8,7 +8,9 @@ using L = P;
 
 namespace {
 
-bool has(const antlr4::misc::IntervalSet& e, std::size_t t) { return e.contains(t); }
+bool has(const antlr4::misc::IntervalSet& e, std::size_t t) {
+  return e.contains(t);
+}
 
 bool expects_expression(const antlr4::misc::IntervalSet& e) {
   return has(e, L::NUMBER) && has(e, L::SUB) && has(e, L::LPAREN);
@@ -25,29 +27,58 @@ bool only_terminators(const antlr4::misc::IntervalSet& e) {
 
 bool infix(std::size_t t) {
   switch (t) {
-    case L::ADD: case L::SUB: case L::MUL: case L::DIV: case L::POW: case L::LT: case L::LE:
-    case L::GT: case L::GE: case L::EQ: case L::NE: case L::AND: case L::OR: case L::QUESTION:
-    case L::COLON: case L::DOT: return true;
-    default: return false;
+    case L::ADD:
+    case L::SUB:
+    case L::MUL:
+    case L::DIV:
+    case L::POW:
+    case L::LT:
+    case L::LE:
+    case L::GT:
+    case L::GE:
+    case L::EQ:
+    case L::NE:
+    case L::AND:
+    case L::OR:
+    case L::QUESTION:
+    case L::COLON:
+    case L::DOT:
+      return true;
+    default:
+      return false;
   }
 }
 
 bool starts_expression(std::size_t t) {
   switch (t) {
-    case L::ID: case L::NUMBER: case L::TRUE: case L::FALSE: case L::SUM: case L::LPAREN:
-    case L::LBRACK: case L::SUB: case L::NOT: return true;
-    default: return false;
+    case L::ID:
+    case L::NUMBER:
+    case L::TRUE:
+    case L::FALSE:
+    case L::SUM:
+    case L::LPAREN:
+    case L::LBRACK:
+    case L::SUB:
+    case L::NOT:
+      return true;
+    default:
+      return false;
   }
 }
 
 std::string expected_name(antlr4::Parser* p, std::size_t t) {
   if (t == Token::EOF || t == L::END) return "the end of the statement";
   switch (t) {
-    case L::ID: return "a name";
-    case L::NUMBER: return "a number";
-    case L::STRING: return "a file name in double quotes";
-    case L::NL: return "a newline";
-    default: return p->getVocabulary().getLiteralName(t);
+    case L::ID:
+      return "a name";
+    case L::NUMBER:
+      return "a number";
+    case L::STRING:
+      return "a file name in double quotes";
+    case L::NL:
+      return "a newline";
+    default:
+      return p->getVocabulary().getLiteralName(t);
   }
 }
 
@@ -68,16 +99,25 @@ std::string expected_list(antlr4::Parser* p, const antlr4::misc::IntervalSet& e)
   return out;
 }
 
-std::string position(const Tok& t) { return std::to_string(t.line) + ":" + std::to_string(t.col); }
+std::string position(const Tok& t) {
+  return std::to_string(t.line) + ":" + std::to_string(t.col);
+}
 
 }  // namespace
+
+bool starts_statement(int type) {
+  return (type >= L::DIMENSIONS && type <= L::OUTPUT) || type == L::LET || type == L::SUM;
+}
 
 std::string describe(const ParseState& s, std::size_t k) {
   const Tok& t = s.toks[k];
   switch (t.type) {
-    case tok_eof: return "end of file";
-    case L::NL: return "end of line";
-    default: break;
+    case tok_eof:
+      return "end of file";
+    case L::NL:
+      return "end of line";
+    default:
+      break;
   }
   std::string text(s.text_of(t));
   if (text.size() > 24) text = text.substr(0, 21) + "...";
@@ -86,15 +126,14 @@ std::string describe(const ParseState& s, std::size_t k) {
 
 /// Where an error is reported: the offending token, or the chunk's end.
 struct ErrorStrategy::Site {
-  std::size_t tok = 0;   ///< index into ParseState::toks (the terminator for the chunk's end)
-  bool at_end = false;   ///< the chunk's EOF
+  std::size_t tok = 0;       ///< index into ParseState::toks (the terminator for the chunk's end)
+  bool at_end = false;       ///< the chunk's EOF
+  bool end_of_line = false;  ///< at or just before the end of a line
   const Tok* prev = nullptr;
-  SourceRange range;     ///< of the offending token
-  SourceRange after;     ///< just after the previous token
+  SourceRange range;  ///< of the offending token
+  SourceRange after;  ///< just after the previous token
   std::uint32_t span = 0;
-  bool same_line() const {
-    return prev && !at_end && range.line == prev->end_line;
-  }
+  bool same_line() const { return prev && !at_end && range.line == prev->end_line; }
 };
 
 ErrorStrategy::Site ErrorStrategy::site(antlr4::Parser* p, Token* off) {
@@ -116,6 +155,8 @@ ErrorStrategy::Site ErrorStrategy::site(antlr4::Parser* p, Token* off) {
   at.span = at.at_end ? chunk_->eof_span : t.span;
   if (at.at_end && !chunk_->forced) at.range = at.after;
   if (!at.at_end && t.type == L::NL) at.range = at.after;
+  std::size_t next = stream->get(off->getTokenIndex() + 1)->getType();
+  at.end_of_line = at.at_end || t.type == L::NL || next == L::NL || next == L::END;
   return at;
 }
 
@@ -125,7 +166,10 @@ void ErrorStrategy::reportError(antlr4::Parser* p, const antlr4::RecognitionExce
   Token* off = e.getOffendingToken() ? e.getOffendingToken() : p->getCurrentToken();
   Site at = site(p, off);
   std::string msg = message(p, e, at);
-  s_.error(at.span, at.range, std::move(msg));
+  DiagKind kind = DiagKind::plain;
+  if (msg.rfind("expected an expression after", 0) == 0 && at.end_of_line)
+    kind = DiagKind::dangling;
+  s_.error(at.span, at.range, std::move(msg), kind);
 }
 
 std::string ErrorStrategy::message(antlr4::Parser* p, const antlr4::RecognitionException& e,
@@ -155,7 +199,9 @@ std::string ErrorStrategy::message(antlr4::Parser* p, const antlr4::RecognitionE
   if (!at.at_end && infix(static_cast<std::size_t>(t.type)) &&
       !starts_expression(stream->get(e.getOffendingToken()->getTokenIndex() + 1)->getType())) {
     at.range = s_.after(t);
-    return std::string(t.type == L::DOT ? "expected a name after " : "expected an expression after ") + shown;
+    return std::string(t.type == L::DOT ? "expected a name after "
+                                        : "expected an expression after ") +
+           shown;
   }
   if (only_terminators(expected)) return "expected a newline or ';' after the statement";
   auto* ctx = dynamic_cast<antlr4::ParserRuleContext*>(e.getCtx());

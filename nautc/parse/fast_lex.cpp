@@ -12,25 +12,52 @@ namespace {
 using L = ntlgen::NtlLexer;
 
 int keyword_or_id(std::string_view word) {
-  static const std::unordered_map<std::string_view, int> keywords = {
-      {"dimensions", L::DIMENSIONS}, {"use", L::USE},         {"seed", L::SEED},
-      {"const", L::CONST},           {"param", L::PARAM},     {"var", L::VAR},
-      {"field", L::FIELD},           {"domain", L::DOMAIN},   {"particles", L::PARTICLES},
-      {"fn", L::FN},                 {"pair", L::PAIR},       {"step", L::STEP},
-      {"run", L::RUN},               {"output", L::OUTPUT},   {"let", L::LET},
-      {"sum", L::SUM},               {"within", L::WITHIN},   {"including", L::INCLUDING},
-      {"self", L::SELF},             {"plus", L::PLUS},       {"where", L::WHERE},
-      {"until", L::UNTIL},           {"every", L::EVERY},     {"as", L::AS},
-      {"fields", L::FIELDS},         {"and", L::AND},         {"or", L::OR},
-      {"not", L::NOT},               {"true", L::TRUE},       {"false", L::FALSE},
-      {"for", L::FOR},               {"steps", L::STEPS},     {"all", L::ALL}};
+  static const std::unordered_map<std::string_view, int> keywords = {{"dimensions", L::DIMENSIONS},
+                                                                     {"use", L::USE},
+                                                                     {"seed", L::SEED},
+                                                                     {"const", L::CONST},
+                                                                     {"param", L::PARAM},
+                                                                     {"var", L::VAR},
+                                                                     {"field", L::FIELD},
+                                                                     {"domain", L::DOMAIN},
+                                                                     {"particles", L::PARTICLES},
+                                                                     {"fn", L::FN},
+                                                                     {"pair", L::PAIR},
+                                                                     {"step", L::STEP},
+                                                                     {"run", L::RUN},
+                                                                     {"output", L::OUTPUT},
+                                                                     {"let", L::LET},
+                                                                     {"sum", L::SUM},
+                                                                     {"within", L::WITHIN},
+                                                                     {"including", L::INCLUDING},
+                                                                     {"self", L::SELF},
+                                                                     {"plus", L::PLUS},
+                                                                     {"where", L::WHERE},
+                                                                     {"until", L::UNTIL},
+                                                                     {"every", L::EVERY},
+                                                                     {"as", L::AS},
+                                                                     {"fields", L::FIELDS},
+                                                                     {"and", L::AND},
+                                                                     {"or", L::OR},
+                                                                     {"not", L::NOT},
+                                                                     {"true", L::TRUE},
+                                                                     {"false", L::FALSE},
+                                                                     {"for", L::FOR},
+                                                                     {"steps", L::STEPS},
+                                                                     {"all", L::ALL}};
   auto it = keywords.find(word);
   return it == keywords.end() ? static_cast<int>(L::ID) : it->second;
 }
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_id_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
-bool is_id_char(char c) { return is_id_start(c) || is_digit(c); }
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+bool is_id_start(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool is_id_char(char c) {
+  return is_id_start(c) || is_digit(c);
+}
 
 class Lexer {
  public:
@@ -52,8 +79,8 @@ class Lexer {
     }
     if (c == ' ' || c == '\t' || c == '\f' || c == '\r') {
       end = p + 1;
-      while (end < s_.size() && (s_[end] == ' ' || s_[end] == '\t' || s_[end] == '\f' ||
-                                 s_[end] == '\r'))
+      while (end < s_.size() &&
+             (s_[end] == ' ' || s_[end] == '\t' || s_[end] == '\f' || s_[end] == '\r'))
         ++end;
       return L::WS;
     }
@@ -128,34 +155,59 @@ class Lexer {
     if (at(p + 1) && s_[p + 1] == '=') {
       end = p + 2;
       switch (c) {
-        case '<': return L::LE;
-        case '>': return L::GE;
-        case '=': return L::EQ;
-        case '!': return L::NE;
-        default: end = p + 1;
+        case '<':
+          return L::LE;
+        case '>':
+          return L::GE;
+        case '=':
+          return L::EQ;
+        case '!':
+          return L::NE;
+        default:
+          end = p + 1;
       }
     }
     switch (c) {
-      case '<': return L::LT;
-      case '>': return L::GT;
-      case '+': return L::ADD;
-      case '-': return L::SUB;
-      case '*': return L::MUL;
-      case '/': return L::DIV;
-      case '^': return L::POW;
-      case '?': return L::QUESTION;
-      case ':': return L::COLON;
-      case '=': return L::ASSIGN;
-      case ',': return L::COMMA;
-      case '.': return L::DOT;
-      case ';': return L::SEMI;
-      case '(': return L::LPAREN;
-      case ')': return L::RPAREN;
-      case '[': return L::LBRACK;
-      case ']': return L::RBRACK;
-      case '{': return L::LBRACE;
-      case '}': return L::RBRACE;
-      default: return L::ERROR_CHAR;
+      case '<':
+        return L::LT;
+      case '>':
+        return L::GT;
+      case '+':
+        return L::ADD;
+      case '-':
+        return L::SUB;
+      case '*':
+        return L::MUL;
+      case '/':
+        return L::DIV;
+      case '^':
+        return L::POW;
+      case '?':
+        return L::QUESTION;
+      case ':':
+        return L::COLON;
+      case '=':
+        return L::ASSIGN;
+      case ',':
+        return L::COMMA;
+      case '.':
+        return L::DOT;
+      case ';':
+        return L::SEMI;
+      case '(':
+        return L::LPAREN;
+      case ')':
+        return L::RPAREN;
+      case '[':
+        return L::LBRACK;
+      case ']':
+        return L::RBRACK;
+      case '{':
+        return L::LBRACE;
+      case '}':
+        return L::RBRACE;
+      default:
+        return L::ERROR_CHAR;
     }
   }
 

@@ -8,12 +8,14 @@
 #include <filesystem>
 #include <functional>
 #include <new>
+#include <unordered_set>
 
 #include "parse/state.hpp"
 
 namespace naut {
 namespace {
 
+using parse_detail::DiagKind;
 using parse_detail::ParseState;
 using parse_detail::PendingDiag;
 
@@ -54,19 +56,33 @@ void parse_all(ParseState& state, ast::Module& module) {
   }
 }
 
-// One diagnostic per statement span (the first reported wins), then in source order.
-void emit(std::vector<PendingDiag>& pending, Diagnostics& diags) {
+// True if line `line` starts with a token that could continue an expression (a name, a
+// number, a bracket, an operator), not with a keyword that starts a statement of its own.
+bool continuation_line(const ParseState& s, std::uint32_t line) {
+  auto it =
+      std::lower_bound(s.toks.begin(), s.toks.end(), line,
+                       [](const parse_detail::Tok& t, std::uint32_t l) { return t.line < l; });
+  while (it != s.toks.end() && it->line == line && it->hidden) ++it;
+  if (it == s.toks.end() || it->line != line) return false;
+  return !parse_detail::starts_statement(it->type);
+}
+
+// One diagnostic per statement span (the first reported wins), in source order, without the
+// cascade of a line that only continues a dangling one ("x = a +" then "b" on the next line).
+void emit(const ParseState& s, std::vector<PendingDiag>& pending, Diagnostics& diags) {
   std::vector<PendingDiag> kept;
-  std::vector<std::uint32_t> seen;
-  for (auto& d : pending) {
-    if (d.span != ~0u && std::find(seen.begin(), seen.end(), d.span) != seen.end()) continue;
-    seen.push_back(d.span);
-    kept.push_back(std::move(d));
-  }
+  std::unordered_set<std::uint32_t> seen;
+  for (auto& d : pending)
+    if (d.span == ~0u || seen.insert(d.span).second) kept.push_back(std::move(d));
   std::stable_sort(kept.begin(), kept.end(), [](const PendingDiag& a, const PendingDiag& b) {
     return a.range.line != b.range.line ? a.range.line < b.range.line : a.range.col < b.range.col;
   });
-  for (auto& d : kept) diags.error(d.range, std::move(d.message));
+  std::uint32_t dangling_line = 0;  // the line after a dangling diagnostic
+  for (auto& d : kept) {
+    bool continues = d.range.line == dangling_line && continuation_line(s, d.range.line);
+    if (!continues) diags.error(d.range, d.message);
+    dangling_line = d.kind == DiagKind::dangling ? d.range.line + 1 : 0;
+  }
 }
 
 }  // namespace
@@ -92,7 +108,7 @@ ast::Module parse_module(std::uint32_t file, Diagnostics& diags, const ParseOpti
   state.opts.max_depth = std::clamp(state.opts.max_depth, 1, 10000);
   state.opts.max_operators = std::clamp(state.opts.max_operators, 1, 100000);
   with_big_stack([&] { parse_all(state, module); });
-  emit(state.diags, diags);
+  emit(state, state.diags, diags);
   return module;
 }
 

@@ -14,8 +14,8 @@
 namespace naut {
 
 struct ParseOptions {
-  int max_depth = 256;        ///< deepest expression nesting accepted
-  int max_operators = 4000;   ///< most operators in one statement (bounds the AST's depth)
+  int max_depth = 256;       ///< deepest expression nesting accepted
+  int max_operators = 4000;  ///< most operators in one statement (bounds the AST's depth)
 };
 
 ast::Module parse_module(std::uint32_t file, Diagnostics& diags, const ParseOptions& opts = {});

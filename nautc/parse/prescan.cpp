@@ -11,7 +11,9 @@ using L = ntlgen::NtlLexer;
 
 constexpr std::uint8_t prec_neg = 8, prec_not = 4;
 
-bool top_keyword(int t) { return t >= L::DIMENSIONS && t <= L::OUTPUT; }
+bool top_keyword(int t) {
+  return t >= L::DIMENSIONS && t <= L::OUTPUT;
+}
 bool operand_end(int t) {
   return t == L::ID || t == L::NUMBER || t == L::STRING || t == L::RPAREN || t == L::RBRACK ||
          t == L::TRUE || t == L::FALSE;
@@ -23,17 +25,34 @@ bool skippable(int t) {
 // Binding strength of a binary operator (higher binds tighter), 0 if `t` is none.
 std::uint8_t binary_prec(int t) {
   switch (t) {
-    case L::QUESTION: return 1;
-    case L::OR: return 2;
-    case L::AND: return 3;
-    case L::LT: case L::LE: case L::GT: case L::GE: case L::EQ: case L::NE: return 5;
-    case L::ADD: case L::SUB: return 6;
-    case L::MUL: case L::DIV: return 7;
-    case L::POW: return 9;
-    default: return 0;
+    case L::QUESTION:
+      return 1;
+    case L::OR:
+      return 2;
+    case L::AND:
+      return 3;
+    case L::LT:
+    case L::LE:
+    case L::GT:
+    case L::GE:
+    case L::EQ:
+    case L::NE:
+      return 5;
+    case L::ADD:
+    case L::SUB:
+      return 6;
+    case L::MUL:
+    case L::DIV:
+      return 7;
+    case L::POW:
+      return 9;
+    default:
+      return 0;
   }
 }
-char closer_of(int open) { return open == L::LPAREN ? ')' : ']'; }
+char closer_of(int open) {
+  return open == L::LPAREN ? ')' : ']';
+}
 
 // "'$'" for printable ASCII, the character for valid UTF-8, else the byte value.
 std::string show_char(std::string_view text, Tok& t) {
@@ -55,13 +74,20 @@ std::string show_char(std::string_view text, Tok& t) {
 
 std::string char_hint(char c) {
   switch (c) {
-    case '!': return " (use 'not', or '!=' to compare)";
-    case '&': return " (use 'and')";
-    case '|': return " (use 'or')";
-    case '%': return " (use mod(a, b))";
-    case '#': return " (comments start with '//')";
-    case '\'': return " (strings use double quotes)";
-    default: return "";
+    case '!':
+      return " (use 'not', or '!=' to compare)";
+    case '&':
+      return " (use 'and')";
+    case '|':
+      return " (use 'or')";
+    case '%':
+      return " (use mod(a, b))";
+    case '#':
+      return " (comments start with '//')";
+    case '\'':
+      return " (strings use double quotes)";
+    default:
+      return "";
   }
 }
 
@@ -124,7 +150,7 @@ void Prescan::run() {
     if (t.type == L::SEMI || t.type == L::LBRACE || t.type == L::RBRACE) {
       if (levels_.size() > 1) unclosed(s_.after(s_.toks[prev_]));
       t.bracket = -1;
-      if (!in_chunk_) start_chunk(k);
+      if (!in_chunk_ && t.type != L::SEMI) start_chunk(k);  // `;;` is an empty statement
       boundary(k);
     } else {
       if (in_chunk_ && !braces_.empty() && line_start_ && top_keyword(t.type)) {
@@ -156,15 +182,18 @@ bool Prescan::bad_token(std::size_t k) {
       s_.error_at(k, "unknown character " + shown + char_hint(s_.text[t.start]));
       break;
     }
-    case L::UNTERMINATED_STRING: s_.error_at(k, "unterminated string"); break;
+    case L::UNTERMINATED_STRING:
+      s_.error_at(k, "unterminated string");
+      break;
     case L::UNTERMINATED_COMMENT:
       s_.error(t.span, {s_.file, t.line, t.col, t.line, t.col + 2}, "unterminated comment");
       break;
     case L::BAD_NUMBER:
-      s_.error_at(k, "malformed number '" + std::string(s_.text_of(t)) +
-                         "': the exponent needs digits");
+      s_.error_at(
+          k, "malformed number '" + std::string(s_.text_of(t)) + "': the exponent needs digits");
       break;
-    default: return false;
+    default:
+      return false;
   }
   t.hidden = true;
   return true;
@@ -225,8 +254,8 @@ void Prescan::close_bracket(std::size_t k) {
   const Tok& t = s_.toks[k];
   const char* open = t.type == L::RPAREN ? "(" : "[";
   if (levels_.size() == 1) {
-    s_.error_at(k, "unexpected '" + std::string(s_.text_of(t)) + "' without a matching '" +
-                       open + "'");
+    s_.error_at(
+        k, "unexpected '" + std::string(s_.text_of(t)) + "' without a matching '" + open + "'");
     return;
   }
   int want = t.type == L::RPAREN ? L::LPAREN : L::LBRACK;
@@ -235,8 +264,8 @@ void Prescan::close_bracket(std::size_t k) {
   if (match != levels_.size() - 1) {
     const Tok& o = s_.toks[levels_.back().open];
     s_.error_at(k, std::string("expected '") + closer_of(o.type) + "' to close '" +
-                       std::string(s_.text_of(o)) + "' opened at " + std::to_string(o.line) +
-                       ":" + std::to_string(o.col));
+                       std::string(s_.text_of(o)) + "' opened at " + std::to_string(o.line) + ":" +
+                       std::to_string(o.col));
     if (match == 0) return;  // nothing to close: ignore it
   }
   while (levels_.size() > match) {
@@ -335,6 +364,8 @@ void Prescan::end_chunk(std::size_t term, bool forced) {
 
 }  // namespace
 
-void prescan(ParseState& state) { Prescan(state).run(); }
+void prescan(ParseState& state) {
+  Prescan(state).run();
+}
 
 }  // namespace naut::parse_detail

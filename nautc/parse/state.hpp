@@ -28,16 +28,23 @@ struct Tok {
 /// A top-level statement as cut out by the pre-scan: tokens [first, term), ended by `term`.
 struct Chunk {
   std::uint32_t first = 0, term = 0;
-  bool forced = false;    ///< ended at a top-level keyword inside an unclosed `{`
-  bool rejected = false;  ///< too deep or too long: reported and not parsed
-  std::uint32_t eof_span = 0;   ///< span of errors found at the statement's end
+  bool forced = false;           ///< ended at a top-level keyword inside an unclosed `{`
+  bool rejected = false;         ///< too deep or too long: reported and not parsed
+  std::uint32_t eof_span = 0;    ///< span of errors found at the statement's end
   std::int32_t open_brace = -1;  ///< innermost `{` still open at the end, -1 if none
+};
+
+/// What a diagnostic says, where the cascade filter needs to know.
+enum class DiagKind : std::uint8_t {
+  plain,
+  dangling,  ///< an expression missing at the end of a line ("expected an expression after '+'")
 };
 
 struct PendingDiag {
   SourceRange range;
   std::string message;
   std::uint32_t span = 0;
+  DiagKind kind = DiagKind::plain;
 };
 
 struct ParseState {
@@ -57,8 +64,9 @@ struct ParseState {
   SourceRange after(const Tok& t) const {
     return {file, t.end_line, t.end_col, t.end_line, t.end_col + 1};
   }
-  void error(std::uint32_t span, SourceRange r, std::string message) {
-    diags.push_back({r, std::move(message), span});
+  void error(std::uint32_t span, SourceRange r, std::string message,
+             DiagKind kind = DiagKind::plain) {
+    diags.push_back({r, std::move(message), span, kind});
   }
   void error_at(std::size_t tok, std::string message) {
     error(toks[tok].span, range(toks[tok]), std::move(message));
@@ -99,6 +107,9 @@ inline std::string quote(std::string_view s) {
   out += '\'';
   return out;
 }
+
+/// True for the keywords that begin a statement or a pair-body line.
+bool starts_statement(int type);
 
 /// A token as shown in a message: `'foo'`, `end of line`, `end of file`.
 std::string describe(const ParseState& state, std::size_t tok);

@@ -10,7 +10,9 @@
 
 namespace nrt {
 
-constexpr bool is_finite(double x) { return x - x == 0.0; }
+constexpr bool is_finite(double x) {
+  return x - x == 0.0;
+}
 template <int D>
 constexpr bool is_finite(const Vec<D>& v) {
   double s = 0.0;
@@ -26,7 +28,9 @@ constexpr bool is_finite(const Mat<D>& a) {
 }
 
 /// The components of a value as a flat array of doubles (for messages and output).
-inline const double* tensor_data(const double& x) { return &x; }
+inline const double* tensor_data(const double& x) {
+  return &x;
+}
 template <int D>
 const double* tensor_data(const Vec<D>& v) {
   return v.c;
@@ -35,7 +39,9 @@ template <int D>
 const double* tensor_data(const Mat<D>& a) {
   return &a.m[0][0];
 }
-constexpr int tensor_size(const double&) { return 1; }
+constexpr int tensor_size(const double&) {
+  return 1;
+}
 template <int D>
 constexpr int tensor_size(const Vec<D>&) {
   return D;

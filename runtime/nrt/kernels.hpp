@@ -61,8 +61,8 @@ struct cubic {
   static double w(double d, double R) {
     const double h = 0.5 * R, q = d / h;
     if (q >= 2.0) return 0.0;
-    const double f = q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q
-                             : 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
+    const double f =
+        q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
     return c * detail::inv_pow<Dim>(h) * f;
   }
   static double dw(double d, double R) {
@@ -112,8 +112,8 @@ struct wendland_c4 {
 
 template <int Dim>
 struct quintic {
-  static constexpr double c = detail::pick<Dim>(1.0 / 80.0, 63.0 / (1912.0 * detail::pi),
-                                                9.0 / (320.0 * detail::pi));
+  static constexpr double c =
+      detail::pick<Dim>(1.0 / 80.0, 63.0 / (1912.0 * detail::pi), 9.0 / (320.0 * detail::pi));
   static double w(double d, double R) {
     const double h = 0.5 * R, s = 1.5 * d / h;
     if (s >= 3.0) return 0.0;
@@ -153,22 +153,18 @@ struct gaussian {
 
 template <int Dim>
 struct tophat {
-  static constexpr double c =
-      detail::pick<Dim>(0.5, 1.0 / detail::pi, 3.0 / (4.0 * detail::pi));
+  static constexpr double c = detail::pick<Dim>(0.5, 1.0 / detail::pi, 3.0 / (4.0 * detail::pi));
   static double w(double d, double R) { return d < R ? c * detail::inv_pow<Dim>(R) : 0.0; }
   static double dw(double, double) { return 0.0; }
 };
 
 template <int Dim>
 struct cone {
-  static constexpr double c =
-      detail::pick<Dim>(1.0, 3.0 / detail::pi, 3.0 / detail::pi);
+  static constexpr double c = detail::pick<Dim>(1.0, 3.0 / detail::pi, 3.0 / detail::pi);
   static double w(double d, double R) {
     return d < R ? c * detail::inv_pow<Dim>(R) * (1.0 - d / R) : 0.0;
   }
-  static double dw(double d, double R) {
-    return d < R ? -c * detail::inv_pow<Dim>(R) / R : 0.0;
-  }
+  static double dw(double d, double R) { return d < R ? -c * detail::inv_pow<Dim>(R) / R : 0.0; }
 };
 
 }  // namespace nrt::kernels

@@ -37,31 +37,81 @@ constexpr Mat<D> zip(Mat<D> a, const Mat<D>& b, F f) {
 }
 
 // ---- scalar definitions ---------------------------------------------------------------------
-inline double abs(double x) { return std::fabs(x); }
-inline double sqrt(double x) { return std::sqrt(x); }
-inline double cbrt(double x) { return std::cbrt(x); }
-inline double exp(double x) { return std::exp(x); }
-inline double log(double x) { return std::log(x); }
-inline double log10(double x) { return std::log10(x); }
-inline double sin(double x) { return std::sin(x); }
-inline double cos(double x) { return std::cos(x); }
-inline double tan(double x) { return std::tan(x); }
-inline double asin(double x) { return std::asin(x); }
-inline double acos(double x) { return std::acos(x); }
-inline double atan(double x) { return std::atan(x); }
-inline double sinh(double x) { return std::sinh(x); }
-inline double cosh(double x) { return std::cosh(x); }
-inline double tanh(double x) { return std::tanh(x); }
-inline double floor(double x) { return std::floor(x); }
-inline double ceil(double x) { return std::ceil(x); }
-inline double round(double x) { return std::round(x); }
-constexpr double sign(double x) { return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : x == 0.0 ? 0.0 : x; }
-inline double atan2(double y, double x) { return std::atan2(y, x); }
-inline double pow(double a, double b) { return std::pow(a, b); }
-constexpr double min(double a, double b) { return (a < b || a != a) ? a : b; }
-constexpr double max(double a, double b) { return (a > b || a != a) ? a : b; }
-constexpr double clamp(double x, double lo, double hi) { return min(max(x, lo), hi); }
-inline double mod(double a, double b) { return a - std::floor(a / b) * b; }
+inline double abs(double x) {
+  return std::fabs(x);
+}
+inline double sqrt(double x) {
+  return std::sqrt(x);
+}
+inline double cbrt(double x) {
+  return std::cbrt(x);
+}
+inline double exp(double x) {
+  return std::exp(x);
+}
+inline double log(double x) {
+  return std::log(x);
+}
+inline double log10(double x) {
+  return std::log10(x);
+}
+inline double sin(double x) {
+  return std::sin(x);
+}
+inline double cos(double x) {
+  return std::cos(x);
+}
+inline double tan(double x) {
+  return std::tan(x);
+}
+inline double asin(double x) {
+  return std::asin(x);
+}
+inline double acos(double x) {
+  return std::acos(x);
+}
+inline double atan(double x) {
+  return std::atan(x);
+}
+inline double sinh(double x) {
+  return std::sinh(x);
+}
+inline double cosh(double x) {
+  return std::cosh(x);
+}
+inline double tanh(double x) {
+  return std::tanh(x);
+}
+inline double floor(double x) {
+  return std::floor(x);
+}
+inline double ceil(double x) {
+  return std::ceil(x);
+}
+inline double round(double x) {
+  return std::round(x);
+}
+constexpr double sign(double x) {
+  return x > 0.0 ? 1.0 : x < 0.0 ? -1.0 : x == 0.0 ? 0.0 : x;
+}
+inline double atan2(double y, double x) {
+  return std::atan2(y, x);
+}
+inline double pow(double a, double b) {
+  return std::pow(a, b);
+}
+constexpr double min(double a, double b) {
+  return (a < b || a != a) ? a : b;
+}
+constexpr double max(double a, double b) {
+  return (a > b || a != a) ? a : b;
+}
+constexpr double clamp(double x, double lo, double hi) {
+  return min(max(x, lo), hi);
+}
+inline double mod(double a, double b) {
+  return a - std::floor(a / b) * b;
+}
 /// x^n for a small integer n by repeated multiplication (what `x^2` compiles to).
 constexpr double ipow(double x, int n) {
   if (n < 0) return 1.0 / ipow(x, -n);
@@ -71,14 +121,14 @@ constexpr double ipow(double x, int n) {
 }
 
 // ---- element-wise on Vec and Mat ------------------------------------------------------------
-#define NRT_ELEMENTWISE_1(name)                                          \
-  template <int D>                                                       \
-  inline Vec<D> name(const Vec<D>& v) {                                  \
-    return map(v, [](double x) { return nrt::name(x); });                \
-  }                                                                      \
-  template <int D>                                                       \
-  inline Mat<D> name(const Mat<D>& a) {                                  \
-    return map(a, [](double x) { return nrt::name(x); });                \
+#define NRT_ELEMENTWISE_1(name)                           \
+  template <int D>                                        \
+  inline Vec<D> name(const Vec<D>& v) {                   \
+    return map(v, [](double x) { return nrt::name(x); }); \
+  }                                                       \
+  template <int D>                                        \
+  inline Mat<D> name(const Mat<D>& a) {                   \
+    return map(a, [](double x) { return nrt::name(x); }); \
   }
 NRT_ELEMENTWISE_1(abs)
 NRT_ELEMENTWISE_1(sqrt)
@@ -101,30 +151,30 @@ NRT_ELEMENTWISE_1(round)
 NRT_ELEMENTWISE_1(sign)
 #undef NRT_ELEMENTWISE_1
 
-#define NRT_ELEMENTWISE_2(name)                                                     \
-  template <int D>                                                                  \
-  inline Vec<D> name(const Vec<D>& a, const Vec<D>& b) {                            \
-    return zip(a, b, [](double x, double y) { return nrt::name(x, y); });           \
-  }                                                                                 \
-  template <int D>                                                                  \
-  inline Mat<D> name(const Mat<D>& a, const Mat<D>& b) {                            \
-    return zip(a, b, [](double x, double y) { return nrt::name(x, y); });           \
-  }                                                                                 \
-  template <int D>                                                                  \
-  inline Vec<D> name(const Vec<D>& a, double s) {                                   \
-    return map(a, [s](double x) { return nrt::name(x, s); });                       \
-  }                                                                                 \
-  template <int D>                                                                  \
-  inline Mat<D> name(const Mat<D>& a, double s) {                                   \
-    return map(a, [s](double x) { return nrt::name(x, s); });                       \
-  }                                                                                 \
-  template <int D>                                                                  \
-  inline Vec<D> name(double s, const Vec<D>& b) {                                   \
-    return map(b, [s](double y) { return nrt::name(s, y); });                       \
-  }                                                                                 \
-  template <int D>                                                                  \
-  inline Mat<D> name(double s, const Mat<D>& b) {                                   \
-    return map(b, [s](double y) { return nrt::name(s, y); });                       \
+#define NRT_ELEMENTWISE_2(name)                                           \
+  template <int D>                                                        \
+  inline Vec<D> name(const Vec<D>& a, const Vec<D>& b) {                  \
+    return zip(a, b, [](double x, double y) { return nrt::name(x, y); }); \
+  }                                                                       \
+  template <int D>                                                        \
+  inline Mat<D> name(const Mat<D>& a, const Mat<D>& b) {                  \
+    return zip(a, b, [](double x, double y) { return nrt::name(x, y); }); \
+  }                                                                       \
+  template <int D>                                                        \
+  inline Vec<D> name(const Vec<D>& a, double s) {                         \
+    return map(a, [s](double x) { return nrt::name(x, s); });             \
+  }                                                                       \
+  template <int D>                                                        \
+  inline Mat<D> name(const Mat<D>& a, double s) {                         \
+    return map(a, [s](double x) { return nrt::name(x, s); });             \
+  }                                                                       \
+  template <int D>                                                        \
+  inline Vec<D> name(double s, const Vec<D>& b) {                         \
+    return map(b, [s](double y) { return nrt::name(s, y); });             \
+  }                                                                       \
+  template <int D>                                                        \
+  inline Mat<D> name(double s, const Mat<D>& b) {                         \
+    return map(b, [s](double y) { return nrt::name(s, y); });             \
   }
 NRT_ELEMENTWISE_2(atan2)
 NRT_ELEMENTWISE_2(pow)

@@ -9,10 +9,12 @@
 ///     ghosts only in padding cells; every cell holds a contiguous index range
 ///     [cell_begin(c), cell_end(c)): real particles [0, n), ghosts [n, n + n_ghost);
 ///   - `sort` computes a stable counting-sort permutation by cell (identity if already sorted);
-///   - `build_ghosts` creates, for every real particle within `cell` of a periodic or symmetric
-///     face, its image across that face, and for corners/edges every combination over the axes
-///     involved; a periodic image is shifted by the box length, a mirror image is 2*max - x or
-///     2*min - x; ghosts are sorted by padding cell, in source order within a cell;
+///   - `build_ghosts` creates, for every real particle in the first or last cell layer of a
+///     periodic or symmetric axis, its image across that face, and for corners/edges every
+///     combination over the axes involved; a periodic image is shifted by the box length, a
+///     mirror image is 2*max - x or 2*min - x; ghosts are sorted by padding cell, in source order
+///     within a cell. The ghost list depends only on the particles' cells, so it is kept (only
+///     positions are recomputed) when no particle changed cell;
 ///   - `refresh` sets the ghost entries of one array from their sources: vectors flip the
 ///     component of each mirrored axis, matrices become F M F with F = diag(+-1), antisymmetric
 ///     fields are negated once per mirrored axis (so a doubly mirrored corner keeps its sign);
@@ -46,9 +48,11 @@ class Neighbours {
   bool sort(const Vec<D>* r, int n);
   const std::vector<int>& perm() const { return perm_; }
 
-  /// With r[0, n) sorted (after applying perm): records ghosts and their cells, fills cell ranges.
+  /// With r[0, n) sorted (after applying perm): records ghosts and their cells, fills cell ranges
+  /// (kept as they are when no particle changed cell since the last build: `ghosts_changed()`).
   /// Returns the number of ghosts; ghost positions are then written by `ghost_positions`.
   int build_ghosts(const Vec<D>* r, int n);
+  bool ghosts_changed() const { return changed_; }
   /// Writes the positions of the ghosts into r[n, n + n_ghost).
   void ghost_positions(Vec<D>* r) const;
 
@@ -81,8 +85,8 @@ class Neighbours {
   const std::vector<GhostSource>& ghosts() const { return ghosts_; }
 
  private:
-  int interior_cell(const Vec<D>& x) const;
-  void add_ghosts_of(int i, const Vec<D>& x);
+  int interior_cell(const Vec<D>& x, unsigned& faces) const;
+  void add_ghosts_of(int i);
 
   Domain<D> dom_{};
   int n_cells_[D] = {};
@@ -92,15 +96,18 @@ class Neighbours {
   int stencil_size_ = 0;
   int stencil_[27] = {};
   int n_ = 0;
+  bool built_ = false, changed_ = true;
 
-  std::vector<int> cell_;         // cell of each real particle (sorted order after sort)
-  std::vector<int> perm_;         // sort permutation
-  std::vector<int> range_;        // 2 * cells_total: begin, end of every cell
+  std::vector<int> cell_;              // cell of each real particle (sorted order after sort)
+  std::vector<int> perm_;              // sort permutation
+  std::vector<int> range_;             // 2 * cells_total: begin, end of every cell
   std::vector<std::uint8_t> padding_;  // 1 for the cells of the padding layer
   std::vector<int> cell_tmp_;
-  std::vector<int> count_;        // counting-sort scratch, cells_total + 1
+  std::vector<std::uint8_t> face_, face_tmp_;  // per particle: 2 bits per axis, low / high layer
+  unsigned face_mask_ = 0;                     // the bits of non-cutoff axes
+  std::vector<int> count_;                     // counting-sort scratch, cells_total + 1
   std::vector<GhostSource> ghosts_;
-  std::vector<int> ghost_cell_;   // padding cell of each ghost (build order, then sorted)
+  std::vector<int> ghost_cell_;          // padding cell of each ghost (build order, then sorted)
   std::vector<std::uint32_t> ghost_op_;  // per axis 2 bits: 0 none, 1 low face, 2 high face
   std::vector<GhostSource> ghost_tmp_;
   std::vector<std::uint32_t> ghost_op_tmp_;
@@ -111,7 +118,9 @@ extern template class Neighbours<2>;
 extern template class Neighbours<3>;
 
 namespace detail {
-inline double ghost_value(double v, std::uint32_t, bool negate) { return negate ? -v : v; }
+inline double ghost_value(double v, std::uint32_t, bool negate) {
+  return negate ? -v : v;
+}
 template <int D>
 inline Vec<D> ghost_value(Vec<D> v, std::uint32_t mirror, bool negate) {
   for (int a = 0; a < D; ++a)

@@ -5,10 +5,10 @@
 /// Needs: `site` distinct for every rand() call site in a case (the code generator numbers them),
 /// `step` the time-step counter (0 during set-up), `id` the particle id (0 for a global).
 /// Guarantees: each key is mixed by a bijective 64-bit finaliser (SplitMix64's, Stafford's "mix13")
-/// and absorbed into a 64-bit state that is mixed again after each key, so distinct key tuples give independent-looking
-/// 64-bit words; the top 53 bits make a double in [0, 1), mapped affinely to [lo, hi).
-/// Tested: mean and variance of 10^6 draws, a 64-bin chi-square, the serial correlation along each
-/// key, and identity across thread counts.
+/// and absorbed into a 64-bit state that is mixed again after each key, so distinct key tuples give
+/// independent-looking 64-bit words; the top 53 bits make a double in [0, 1), mapped affinely to
+/// [lo, hi). Tested: mean and variance of 10^6 draws, a 64-bin chi-square, the serial correlation
+/// along each key, and identity across thread counts.
 #include <cstdint>
 
 namespace nrt {
@@ -38,8 +38,8 @@ constexpr double uniform01(std::uint64_t seed, std::uint64_t id, std::uint64_t s
 }
 
 /// A double in [lo, hi) (lo + (hi - lo) * u; may equal hi only through rounding).
-constexpr double uniform(std::uint64_t seed, std::int64_t id, std::uint64_t site,
-                         std::int64_t step, double lo, double hi) {
+constexpr double uniform(std::uint64_t seed, std::int64_t id, std::uint64_t site, std::int64_t step,
+                         double lo, double hi) {
   return lo + (hi - lo) * uniform01(seed, static_cast<std::uint64_t>(id), site,
                                     static_cast<std::uint64_t>(step));
 }

@@ -37,9 +37,9 @@ struct CaseInfo {
   const char* source_dir = ".";  ///< directory of the .ntl file: base of relative file paths
   Domain<D> domain{};
   double end_time = std::numeric_limits<double>::infinity();  ///< `run until t >= E`
-  std::int64_t end_steps = -1;   ///< `run for N steps` (-1: none)
-  Format format = Format::vtk;   ///< `output ... as FORMAT`
-  std::uint64_t seed = 0;        ///< `seed N`
+  std::int64_t end_steps = -1;                                ///< `run for N steps` (-1: none)
+  Format format = Format::vtk;                                ///< `output ... as FORMAT`
+  std::uint64_t seed = 0;                                     ///< `seed N`
 };
 
 template <int D>
@@ -98,7 +98,11 @@ class State : public StateCore<Case::dim> {
   /// pass, for every field the pass reads at j; r, id and gid are refreshed by the rebuild).
   template <class T>
   void refresh(std::vector<T>& a, bool antisymmetric = false) {
+    if (!this->profiling) return this->nb_.refresh(a.data(), antisymmetric);
+    const double t0 = wall_seconds();
     this->nb_.refresh(a.data(), antisymmetric);
+    this->profile.refresh += wall_seconds() - t0;
+    ++this->profile.refreshes;
   }
 
   // ---- checks (generated code returns Status::failed when one is false) ----
@@ -168,8 +172,7 @@ void State<Case>::add_array(const char* name, std::vector<T>& a, FieldTraits tra
 template <class Case>
 template <class T>
 void State<Case>::add_global(const char* name, T& x, GlobalKind kind) {
-  static_assert(std::is_same_v<T, double> || std::is_same_v<T, Vec<D>> ||
-                    std::is_same_v<T, Mat<D>>,
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, Vec<D>> || std::is_same_v<T, Mat<D>>,
                 "globals are double, nrt::Vec<dim> or nrt::Mat<dim>");
   GlobalRef ref;
   ref.name = name;

@@ -103,6 +103,16 @@ class StateBase {
   bool stale = true;                ///< the cell list must be rebuilt before the next pair pass
   int dim = 0;
 
+  /// Where the runtime's own time goes (filled when `profiling`, i.e. NRT_PROFILE is set; printed
+  /// on stderr at the end of the run).
+  struct Profile {
+    double rebuild = 0, sort = 0, permute = 0, ghosts = 0, refresh = 0, moved = 0, backup = 0,
+           output = 0;
+    std::int64_t rebuilds = 0, refreshes = 0, backups = 0, outputs = 0;
+  };
+  Profile profile;
+  bool profiling = false;
+
   void resize_arrays(std::size_t size);
   /// Applies a sort permutation (new k <- old perm[k]) to the first `count` entries of every array.
   void permute_arrays(const int* perm, int count);
@@ -123,6 +133,9 @@ class StateBase {
  private:
   std::string error_;
 };
+
+/// Wall-clock seconds (steady clock), for profiles.
+double wall_seconds();
 
 namespace detail {
 template <class T>

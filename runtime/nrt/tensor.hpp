@@ -227,7 +227,9 @@ constexpr Vec<3> cross(const Vec<3>& a, const Vec<3>& b) {
                  a.c[0] * b.c[1] - a.c[1] * b.c[0]}};
 }
 /// The 2-D vector turned by +90 degrees: [-v.y, v.x].
-constexpr Vec<2> perp(const Vec<2>& v) { return Vec<2>{{-v.c[1], v.c[0]}}; }
+constexpr Vec<2> perp(const Vec<2>& v) {
+  return Vec<2>{{-v.c[1], v.c[0]}};
+}
 template <int D>
 inline double norm(const Vec<D>& v) {
   return std::sqrt(dot(v, v));
@@ -245,8 +247,12 @@ constexpr Mat<D> outer(const Vec<D>& a, const Vec<D>& b) {
     for (int c = 0; c < D; ++c) out.m[r][c] = a.c[r] * b.c[c];
   return out;
 }
-constexpr double emul(double a, double b) { return a * b; }
-constexpr double ediv(double a, double b) { return a / b; }
+constexpr double emul(double a, double b) {
+  return a * b;
+}
+constexpr double ediv(double a, double b) {
+  return a / b;
+}
 template <int D>
 constexpr Vec<D> emul(Vec<D> a, const Vec<D>& b) {
   for (int k = 0; k < D; ++k) a.c[k] *= b.c[k];

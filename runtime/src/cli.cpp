@@ -81,8 +81,7 @@ std::string apply(std::string_view flag, std::string_view value, Options& o) {
     const std::string_view name = value.substr(0, eq);
     if (!valid_param_name(name)) return fmt::format("--set: '{}' is not a parameter name", name);
     auto v = to_double(value.substr(eq + 1));
-    if (!v)
-      return fmt::format("--set {}: '{}' is not a number", name, value.substr(eq + 1));
+    if (!v) return fmt::format("--set {}: '{}' is not a number", name, value.substr(eq + 1));
     o.sets.emplace_back(std::string(name), *v);
   } else if (flag == "--restart") {
     if (value.empty()) return bad("a file");
@@ -114,9 +113,9 @@ std::string parse(int argc, char** argv, Options& o) {
       flag = arg.substr(0, eq);
       value = arg.substr(eq + 1);
     }
-    static constexpr std::string_view known[] = {"--out",      "--format",    "--threads",
-                                                 "--seed",     "--end-time",  "--max-steps",
-                                                 "--set",      "--restart"};
+    static constexpr std::string_view known[] = {"--out",  "--format",   "--threads",
+                                                 "--seed", "--end-time", "--max-steps",
+                                                 "--set",  "--restart"};
     bool is_known = false;
     for (auto f : known) is_known = is_known || f == flag;
     if (!is_known) return fmt::format("unknown option '{}'", flag);

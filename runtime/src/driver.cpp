@@ -8,6 +8,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <variant>
@@ -23,7 +24,9 @@ namespace nrt {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
-extern "C" void on_signal(int sig) { g_signal = sig; }
+extern "C" void on_signal(int sig) {
+  g_signal = sig;
+}
 
 void install_signal_handlers() {
   struct sigaction sa {};
@@ -67,6 +70,7 @@ class Driver {
   bool schedule_next_output();
   void maybe_backup(double step_seconds);
   void summary();
+  void print_profile(double wall) const;
 
   StateBase& s_;
   CaseHooks& h_;
@@ -80,7 +84,7 @@ class Driver {
   double end_time_ = 0.0;
   double t_start_ = 0.0, particle_steps_ = 0.0;
   std::int64_t step_start_ = 0;
-  Clock::time_point wall_start_;
+  Clock::time_point wall_start_, program_start_ = Clock::now();
   double backup_cost_ = 0.0, since_backup_ = 0.0;
   bool restarted_ = false;
   bool in_step_ = false;  ///< Case::step is running (a failure then leaves a half-updated state)
@@ -89,8 +93,7 @@ class Driver {
 int Driver::fail_user(const std::string& message, bool with_usage) {
   if (rep_) rep_->clear();
   std::fprintf(stderr, "%s: error: %s\n", program_.c_str(), message.c_str());
-  if (with_usage)
-    std::fprintf(stderr, "%s", cli::usage(program_, s_.params).c_str());
+  if (with_usage) std::fprintf(stderr, "%s", cli::usage(program_, s_.params).c_str());
   return exit_user;
 }
 
@@ -111,6 +114,7 @@ int Driver::main(int argc, char** argv) {
                                    known.empty() ? "none" : known));
     }
   if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
+  s_.profiling = std::getenv("NRT_PROFILE") != nullptr;
   if (int rc = prepare(); rc != exit_ok) return rc;
   return run_loop();
 }
@@ -171,8 +175,8 @@ bool Driver::schedule_next_output() {
     return true;
   }
   if (!s_.has_error())
-    s_.setup_error(fmt::format("the output interval is {} at t = {} (it must be positive)",
-                               dt_out, s_.t));
+    s_.setup_error(
+        fmt::format("the output interval is {} at t = {} (it must be positive)", dt_out, s_.t));
   return false;
 }
 
@@ -199,7 +203,10 @@ int Driver::write_output() {
   add("seed_lo", static_cast<double>(s_.seed & 0xffffffffULL));
   add("seed_hi", static_cast<double>(s_.seed >> 32));
   std::string file;
+  const double t0 = wall_seconds();
   if (auto e = out_.write(v, file)) return fail_user(e->message);
+  s_.profile.output += wall_seconds() - t0;
+  ++s_.profile.outputs;
   if (rep_) rep_->output(s_.t, s_.step, particle_steps_, file);
   ++sched_.out_index;
   sched_.last_written_step = s_.step;
@@ -247,6 +254,8 @@ void Driver::maybe_backup(double step_seconds) {
   backup_sched_ = sched_;
   backup_cost_ = seconds_since(t0);
   since_backup_ = 0.0;
+  s_.profile.backup += backup_cost_;
+  ++s_.profile.backups;
 }
 
 int Driver::run_loop() {
@@ -277,8 +286,8 @@ int Driver::run_loop() {
   if (g_signal != 0)
     std::fprintf(stderr, "%s: interrupted by signal %d at step %lld, t = %.17g%s\n",
                  program_.c_str(), static_cast<int>(g_signal), static_cast<long long>(s_.step),
-                 s_.t, out_.enabled() ? fmt::format("; state written to {}", out_.last()).c_str()
-                                      : "");
+                 s_.t,
+                 out_.enabled() ? fmt::format("; state written to {}", out_.last()).c_str() : "");
   summary();
   return g_signal != 0 ? exit_signal : exit_ok;
 }
@@ -304,11 +313,26 @@ int Driver::numerical_failure(std::int64_t failed_step) {
     where = "; the last good state is in " + out_.last();
   }
   std::fprintf(stderr, "%s: error: %s%s\n", program_.c_str(), message.c_str(), where.c_str());
+  if (failed_step >= 0) summary();  // not for a failure at set-up, before the run started
   return exit_numeric;
+}
+
+void Driver::print_profile(double wall) const {
+  const StateBase::Profile& p = s_.profile;
+  const double own = p.rebuild + p.refresh + p.moved + p.backup + p.output;  // + set-up
+  std::fprintf(stderr,
+               "profile: %.3f s wall; rebuild %.3f s (%lld x: sort %.3f, permute %.3f, ghosts "
+               "%.3f), refresh %.3f s (%lld x), moved %.3f s, backup %.3f s (%lld x, %.1f MB), "
+               "output %.3f s (%lld x); set-up and the case's equations %.3f s\n",
+               wall, p.rebuild, static_cast<long long>(p.rebuilds), p.sort, p.permute, p.ghosts,
+               p.refresh, static_cast<long long>(p.refreshes), p.moved, p.backup,
+               static_cast<long long>(p.backups), backup_.bytes() / 1e6, p.output,
+               static_cast<long long>(p.outputs), wall - own);
 }
 
 void Driver::summary() {
   const double wall = seconds_since(wall_start_);
+  if (s_.profiling) print_profile(seconds_since(program_start_));
   const std::int64_t steps = s_.step - step_start_;
   std::printf("%d particles, %lld steps, %s s simulated in %s s wall: %s particle-steps/s\n", s_.n,
               static_cast<long long>(steps), fmt::format("{:g}", s_.t - t_start_).c_str(),

@@ -538,9 +538,10 @@ std::variant<Snapshot, Error> read_h5(const std::string& path, const std::string
   if (!file) return Error{fmt::format("{}: not an HDF5 file", path)};
   std::string name = group_name;
   if (name.empty()) {
-    for (const auto& [index, g] : step_groups(file.get())) {
-      H5 group(H5Gopen2(file.get(), g.c_str(), H5P_DEFAULT), H5Gclose);
-      if (group && is_complete(read_attributes(group.get()))) name = g;
+    const auto groups = step_groups(file.get());
+    for (auto it = groups.rbegin(); it != groups.rend() && name.empty(); ++it) {
+      H5 group(H5Gopen2(file.get(), it->second.c_str(), H5P_DEFAULT), H5Gclose);
+      if (group && is_complete(read_attributes(group.get()))) name = it->second;
     }
     if (name.empty()) return Error{fmt::format("{}: no complete output step", path)};
   }

@@ -1,4 +1,5 @@
-// nrt::Neighbours<D>: grid set-up, counting sort, ghost construction (instantiated for D = 1, 2, 3).
+// nrt::Neighbours<D>: grid set-up, counting sort, ghost construction (instantiated for D = 1, 2,
+// 3).
 #include "nrt/neighbours.hpp"
 
 namespace nrt {
@@ -27,6 +28,11 @@ void Neighbours<D>::setup(const Domain<D>& dom) {
   range_.assign(2 * static_cast<std::size_t>(cells_total_), 0);
   count_.assign(static_cast<std::size_t>(cells_total_) + 1, 0);
   padding_.assign(static_cast<std::size_t>(cells_total_), 0);
+  face_mask_ = 0;
+  for (int a = 0; a < D; ++a)
+    if (dom.boundary[a] != Boundary::cutoff) face_mask_ |= 3u << (2 * a);
+  built_ = false;
+  cell_.clear();
   for (int c = 0; c < cells_total_; ++c) {
     int rest = c;
     for (int a = D - 1; a >= 0; --a) {
@@ -39,8 +45,10 @@ void Neighbours<D>::setup(const Domain<D>& dom) {
 }
 
 template <int D>
-int Neighbours<D>::interior_cell(const Vec<D>& x) const {
+__attribute__((always_inline)) inline int Neighbours<D>::interior_cell(const Vec<D>& x,
+                                                                       unsigned& faces) const {
   int c = 0;
+  faces = 0;
   for (int a = 0; a < D; ++a) {
     const double s = (x[a] - dom_.min[a]) * inv_width_[a];
     int k = 0;
@@ -50,118 +58,124 @@ int Neighbours<D>::interior_cell(const Vec<D>& x) const {
       k = static_cast<int>(s);
     }
     c += (k + 1) * stride_[a];
+    faces |= (k == 0 ? 1u : 0u) << (2 * a);
+    faces |= (k == n_cells_[a] - 1 ? 2u : 0u) << (2 * a);
   }
   return c;
 }
 
 template <int D>
 bool Neighbours<D>::sort(const Vec<D>* r, int n) {
-  n_ = n;
+  // The previous build's cells (in the current array order) tell whether anything changed.
+  cell_tmp_.swap(cell_);
   cell_.resize(n);
+  face_.resize(n);
+  bool changed = !built_ || n != n_;
+  n_ = n;
   int* cnt = count_.data();
   for (int c = 0; c <= cells_total_; ++c) cnt[c] = 0;
   bool sorted = true;
   int prev = -1;
   for (int i = 0; i < n; ++i) {
-    const int c = interior_cell(r[i]);
+    unsigned faces;
+    const int c = interior_cell(r[i], faces);
     cell_[i] = c;
+    face_[i] = static_cast<std::uint8_t>(faces & face_mask_);
     sorted = sorted && c >= prev;
+    changed = changed || cell_tmp_[i] != c;
     prev = c;
     ++cnt[c + 1];
   }
-  for (int c = 0; c < cells_total_; ++c) cnt[c + 1] += cnt[c];
+  changed_ = changed;
   if (sorted) {
     perm_.clear();
     return false;
   }
+  for (int c = 0; c < cells_total_; ++c) cnt[c + 1] += cnt[c];
   perm_.resize(n);
   for (int i = 0; i < n; ++i) perm_[cnt[cell_[i]]++] = i;
-  // cell_ in the new order: cells are non-decreasing; rebuild it from the permutation.
   cell_tmp_.swap(cell_);
   cell_.resize(n);
-  for (int k = 0; k < n; ++k) cell_[k] = cell_tmp_[perm_[k]];
+  face_tmp_.swap(face_);
+  face_.resize(n);
+  for (int k = 0; k < n; ++k) {
+    cell_[k] = cell_tmp_[perm_[k]];
+    face_[k] = face_tmp_[perm_[k]];
+  }
   return true;
 }
 
 template <int D>
-void Neighbours<D>::add_ghosts_of(int i, const Vec<D>& x) {
-  // Per axis the faces this particle is imaged across: bit 0 low face, bit 1 high face.
+void Neighbours<D>::add_ghosts_of(int i) {
+  // Per axis the faces this particle is imaged across (its cell is in the first / last layer).
+  const unsigned bits = face_[i];
+  if (bits == 0) return;
   unsigned faces[D];
-  bool any = false;
-  for (int a = 0; a < D; ++a) {
-    faces[a] = 0;
-    if (dom_.boundary[a] == Boundary::cutoff) continue;
-    if (x[a] - dom_.min[a] < dom_.cell[a]) faces[a] |= 1u;
-    if (dom_.max[a] - x[a] < dom_.cell[a]) faces[a] |= 2u;
-    any = any || faces[a] != 0;
-  }
-  if (!any) return;
-  // Enumerate every combination of (none | low | high) per axis, except all-none.
-  int total = 1;
-  for (int a = 0; a < D; ++a) total *= 3;
-  for (int combo = 1; combo < total; ++combo) {
-    int rest = combo;
-    std::uint32_t op = 0, mirror = 0;
-    bool ok = true;
-    for (int a = 0; a < D && ok; ++a) {
-      const unsigned choice = static_cast<unsigned>(rest % 3);  // 0 none, 1 low, 2 high
-      rest /= 3;
-      if (choice == 0) continue;
-      if (!(faces[a] & choice)) {
-        ok = false;
+  for (int a = 0; a < D; ++a) faces[a] = (bits >> (2 * a)) & 3u;
+  // Every combination of (none | low | high) per axis, except all-none: an odometer over the
+  // choices each axis allows.
+  unsigned choice[D] = {};
+  for (;;) {
+    int a = 0;
+    for (; a < D; ++a) {  // next combination
+      unsigned c = choice[a] + 1;
+      while (c <= 2 && !(faces[a] & c)) ++c;
+      if (c <= 2) {
+        choice[a] = c;
         break;
       }
-      op |= choice << (2 * a);
-      if (dom_.boundary[a] == Boundary::symmetric) mirror |= 1u << a;
+      choice[a] = 0;
     }
-    if (!ok) continue;
+    if (a == D) return;
+    std::uint32_t op = 0, mirror = 0;
+    for (int b = 0; b < D; ++b) {
+      op |= choice[b] << (2 * b);
+      if (choice[b] != 0 && dom_.boundary[b] == Boundary::symmetric) mirror |= 1u << b;
+    }
     ghosts_.push_back(GhostSource{i, mirror});
     ghost_op_.push_back(op);
   }
 }
 
 template <int D>
-int Neighbours<D>::build_ghosts(const Vec<D>* r, int n) {
+int Neighbours<D>::build_ghosts(const Vec<D>*, int n) {
   n_ = n;
+  if (built_ && !changed_) return n_ghost();  // same cells: same ghosts and cell ranges
+  built_ = true;
   ghosts_.clear();
   ghost_op_.clear();
-  for (int i = 0; i < n; ++i) add_ghosts_of(i, r[i]);
+  for (int i = 0; i < n; ++i)
+    if (face_[i] != 0) add_ghosts_of(i);
   const int ng = static_cast<int>(ghosts_.size());
-  // Cell of each ghost: the source's cell coordinate, -1 / n across a low / high face.
+  // Cell of each ghost: the source's cell moved into the padding layer across each face: a mirror
+  // image one layer out, a periodic image n cells over (low face -> beyond the high face).
   ghost_cell_.resize(ng);
   for (int g = 0; g < ng; ++g) {
-    const int home = cell_[ghosts_[g].src];
-    int c = 0, rest = home;
-    for (int a = D - 1; a >= 0; --a) {
-      const int k = rest / stride_[a] - 1;  // interior coordinate of the source
-      rest %= stride_[a];
-      unsigned choice = (ghost_op_[g] >> (2 * a)) & 3u;
-      // A periodic image of a low-face particle lies beyond the high face, and vice versa.
-      if (choice != 0 && dom_.boundary[a] == Boundary::periodic) choice ^= 3u;
-      const int kk = choice == 1 ? -1 : choice == 2 ? n_cells_[a] : k;
-      c += (kk + 1) * stride_[a];
+    int c = cell_[ghosts_[g].src];
+    for (int a = 0; a < D; ++a) {
+      const unsigned choice = (ghost_op_[g] >> (2 * a)) & 3u;
+      if (choice == 0) continue;
+      const int step = dom_.boundary[a] == Boundary::periodic ? n_cells_[a] : -1;
+      c += (choice == 1 ? step : -step) * stride_[a];
     }
     ghost_cell_[g] = c;
   }
-  // Cell ranges: counting sort of reals (already sorted) and of ghosts into their cells.
+  // Cell ranges: reals occupy interior cells, ghosts padding cells (two running offsets).
   int* cnt = count_.data();
   for (int c = 0; c <= cells_total_; ++c) cnt[c] = 0;
   for (int i = 0; i < n; ++i) ++cnt[cell_[i] + 1];
   for (int g = 0; g < ng; ++g) ++cnt[ghost_cell_[g] + 1];
-  // Reals occupy interior cells and ghosts padding cells: two separate running offsets.
   int real_at = 0, ghost_at = n;
   for (int c = 0; c < cells_total_; ++c) {
-    const int k = cnt[c + 1];
-    const bool pad = padding_[c] != 0;
-    int& at = pad ? ghost_at : real_at;
+    int& at = padding_[c] ? ghost_at : real_at;
     range_[2 * c] = at;
-    at += k;
+    at += cnt[c + 1];
     range_[2 * c + 1] = at;
   }
   // Ghosts in cell order (stable: source order within a cell).
   ghost_tmp_.resize(ng);
   ghost_op_tmp_.resize(ng);
-  for (int c = 0; c < cells_total_; ++c) cnt[c] = range_[2 * c] - n;  // write cursors (ghosts)
+  for (int c = 0; c < cells_total_; ++c) cnt[c] = range_[2 * c] - n;  // write cursors
   for (int g = 0; g < ng; ++g) {
     const int k = cnt[ghost_cell_[g]]++;
     ghost_tmp_[k] = ghosts_[g];

@@ -12,7 +12,9 @@ int vtk_components(ArrayRef::Kind kind) {
   return kind == ArrayRef::Kind::vector ? 3 : kind == ArrayRef::Kind::matrix ? 9 : 1;
 }
 
-void* data_of(const ArrayRef& a) { return a.data(a.vec); }
+void* data_of(const ArrayRef& a) {
+  return a.data(a.vec);
+}
 
 }  // namespace
 
@@ -44,7 +46,8 @@ std::string restore_globals(StateBase& s, const io::Snapshot& snap) {
   for (const GlobalRef& g : s.globals) {
     bool overridden = false;
     if (g.kind == GlobalKind::param)
-      for (const auto& pv : s.params) overridden = overridden || (pv.name == g.name && pv.overridden);
+      for (const auto& pv : s.params)
+        overridden = overridden || (pv.name == g.name && pv.overridden);
     if (overridden) continue;  // --set wins over the file
     const io::Global* gl = snap.find_global(g.name);
     if (!gl) return fmt::format("the file has no value for global '{}'", g.name);
@@ -58,8 +61,7 @@ std::string restore_globals(StateBase& s, const io::Snapshot& snap) {
 }  // namespace
 
 std::string restore_state(StateBase& s, const io::Snapshot& snap) {
-  if (snap.dim != s.dim)
-    return fmt::format("a {}-D snapshot for a {}-D case", snap.dim, s.dim);
+  if (snap.dim != s.dim) return fmt::format("a {}-D snapshot for a {}-D case", snap.dim, s.dim);
   if (std::string e = restore_globals(s, snap); !e.empty()) return e;
   s.n = static_cast<int>(snap.n);
   s.resize_arrays(snap.n);
@@ -77,9 +79,10 @@ std::string restore_state(StateBase& s, const io::Snapshot& snap) {
                                          : " (the case's output leaves it out, so its files "
                                            "cannot be used to restart)");
     if (src->dim_components != a.doubles)
-      return fmt::format("field '{}' has {} components per particle in the file, the case "
-                         "expects {}",
-                         a.name, src->dim_components, a.doubles);
+      return fmt::format(
+          "field '{}' has {} components per particle in the file, the case "
+          "expects {}",
+          a.name, src->dim_components, a.doubles);
     if (snap.n > 0) std::memcpy(data_of(a), src->data.data(), snap.n * a.elem_size);
   }
   s.t = snap.time;
@@ -99,7 +102,8 @@ void Backup::save(const StateBase& s) {
     bytes_ += b.size();
   }
   globals_.clear();
-  for (const GlobalRef& g : s.globals) globals_.insert(globals_.end(), g.data, g.data + g.components);
+  for (const GlobalRef& g : s.globals)
+    globals_.insert(globals_.end(), g.data, g.data + g.components);
   t_ = s.t;
   step_ = s.step;
   next_id_ = s.next_id;
@@ -111,7 +115,8 @@ void Backup::load(StateBase& s) const {
   s.n = n_;
   s.resize_arrays(static_cast<std::size_t>(n_));
   for (std::size_t k = 0; k < s.arrays.size(); ++k)
-    if (!arrays_[k].empty()) std::memcpy(data_of(s.arrays[k]), arrays_[k].data(), arrays_[k].size());
+    if (!arrays_[k].empty())
+      std::memcpy(data_of(s.arrays[k]), arrays_[k].data(), arrays_[k].size());
   std::size_t at = 0;
   for (const GlobalRef& g : s.globals)
     for (int c = 0; c < g.components; ++c) g.data[c] = globals_[at++];

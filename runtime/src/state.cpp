@@ -1,4 +1,5 @@
 // nrt::StateBase: params and overrides, set-up errors, numerical failure messages.
+#include <chrono>
 #include <cmath>
 #include <cstring>
 
@@ -26,12 +27,18 @@ void gather(unsigned char* dst, const unsigned char* src, const int* perm, int c
 void gather_any(int size, unsigned char* dst, const unsigned char* src, const int* perm,
                 int count) {
   switch (size) {
-    case 4: return gather<4>(dst, src, perm, count);
-    case 8: return gather<8>(dst, src, perm, count);
-    case 16: return gather<16>(dst, src, perm, count);
-    case 24: return gather<24>(dst, src, perm, count);
-    case 32: return gather<32>(dst, src, perm, count);
-    case 72: return gather<72>(dst, src, perm, count);
+    case 4:
+      return gather<4>(dst, src, perm, count);
+    case 8:
+      return gather<8>(dst, src, perm, count);
+    case 16:
+      return gather<16>(dst, src, perm, count);
+    case 24:
+      return gather<24>(dst, src, perm, count);
+    case 32:
+      return gather<32>(dst, src, perm, count);
+    case 72:
+      return gather<72>(dst, src, perm, count);
     default:
       for (int k = 0; k < count; ++k)
         std::memcpy(dst + static_cast<std::size_t>(k) * size,
@@ -91,6 +98,10 @@ bool StateBase::check_all_finite(const char* equation) {
   return true;
 }
 
+double wall_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 bool Range::loaded(const char* name) const {
   for (const char* f : from_file)
     if (std::strcmp(f, name) == 0) return true;
@@ -130,17 +141,17 @@ std::string format_value(const double* v, int components) {
 }
 }  // namespace
 
-void StateBase::report_nonfinite(const char* equation, const char* name, int index,
-                                 std::int64_t id, const double* value, int components) {
+void StateBase::report_nonfinite(const char* equation, const char* name, int index, std::int64_t id,
+                                 const double* value, int components) {
   if (!error_.empty()) return;
   const std::string what = format_value(value, components);
   if (index < 0) {
     error_ = fmt::format("{} made global '{}' non-finite ({} = {}) at step {}, t = {}", equation,
                          name, name, what, step, t);
   } else {
-    error_ = fmt::format(
-        "{} made field '{}' non-finite for particle id {} ({} = {}) at step {}, t = {}", equation,
-        name, id, name, what, step, t);
+    error_ =
+        fmt::format("{} made field '{}' non-finite for particle id {} ({} = {}) at step {}, t = {}",
+                    equation, name, id, name, what, step, t);
   }
 }
 

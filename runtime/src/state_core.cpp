@@ -20,6 +20,7 @@ void StateCore<D>::setup(const CaseInfo<D>& info) {
 
 template <int D>
 void StateCore<D>::moved() {
+  const double t0 = profiling ? wall_seconds() : 0.0;
   const Domain<D>& dom = info_.domain;
   keep_.resize(n);
   int lost = 0;
@@ -37,18 +38,32 @@ void StateCore<D>::moved() {
     compact_arrays(keep, n - lost);
   }
   stale = true;
+  if (profiling) profile.moved += wall_seconds() - t0;
 }
 
 template <int D>
 void StateCore<D>::rebuild() {
-  resize_arrays(n);  // drop the old ghosts
-  if (nb_.sort(positions(), n)) permute_arrays(nb_.perm().data(), n);
+  const double t0 = profiling ? wall_seconds() : 0.0;
+  const bool permuted = nb_.sort(positions(), n);  // arrays hold >= n entries here
+  const double t1 = profiling ? wall_seconds() : 0.0;
+  if (permuted) permute_arrays(nb_.perm().data(), n);
+  const double t2 = profiling ? wall_seconds() : 0.0;
   const int ng = nb_.build_ghosts(positions(), n);
-  resize_arrays(static_cast<std::size_t>(n) + ng);
+  resize_arrays(static_cast<std::size_t>(n) + ng);  // no-op when the ghost count is unchanged
   nb_.ghost_positions(positions());
-  nb_.refresh(static_cast<std::int64_t*>(arrays[1].data(arrays[1].vec)), false);
-  nb_.refresh(static_cast<std::int32_t*>(arrays[2].data(arrays[2].vec)), false);
+  if (nb_.ghosts_changed()) {
+    nb_.refresh(static_cast<std::int64_t*>(arrays[1].data(arrays[1].vec)), false);
+    nb_.refresh(static_cast<std::int32_t*>(arrays[2].data(arrays[2].vec)), false);
+  }
   stale = false;
+  if (profiling) {
+    const double t3 = wall_seconds();
+    profile.sort += t1 - t0;
+    profile.permute += t2 - t1;
+    profile.ghosts += t3 - t2;
+    profile.rebuild += t3 - t0;
+    ++profile.rebuilds;
+  }
 }
 
 template <int D>

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for the importer tests: run import_xml on a text, collect everything printed.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -7,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "ast/printer.hpp"
 #include "import/import.hpp"
@@ -94,6 +96,47 @@ inline std::string wrap2d(const std::string& constants, const std::string& field
          "</equations>\n</case>\n<parameter_space>\n<simulated_time value=\"1\"/>\n"
          "<print_interval value=\"0.1\"/>\n<output_format value=\"ASCII\"/>\n"
          "</parameter_space>\n</simulation>\n";
+}
+
+/// The sections of a case; the defaults make a valid minimal 2-D case.
+struct Parts {
+  std::string before_case;
+  std::string constants, variables;
+  std::string domain =
+      "<minimum value=\"-10|-10\"/><maximum value=\"10|10\"/><cell_size value=\"0.1\"/>"
+      "<boundary value=\"0|0\"/>";
+  std::string grids =
+      "<grid><gid value=\"0\"/><gpos value=\"0|0\"/><gsize value=\"1|1\"/>"
+      "<gip_dist value=\"0.5|0.5\"/></grid>";
+  std::string fields, equations;
+  std::string params =
+      "<simulated_time value=\"1\"/><print_interval value=\"0.1\"/>"
+      "<output_format value=\"ASCII\"/>";
+};
+
+/// With single-line parts, the entries of <constants> are on line 5, <variables> 6, <domain> 8,
+/// the grids 9, <fields> 11, <equations> 14, <parameter_space> 16.
+inline std::string build(const Parts& p) {
+  return "<simulation>" + p.before_case + "\n<case>\n<workspace>\n" +
+         "<constants>\n" + p.constants + "</constants>\n" +
+         "<variables>" + p.variables + "</variables>\n" +
+         "<particle_system>\n" +
+         "<domain>" + p.domain + "</domain>\n" + p.grids + "\n" +
+         "</particle_system>\n" +
+         "<fields>" + p.fields + "</fields>\n" +
+         "</workspace>\n" +
+         "<equations>\n" + p.equations + "</equations>\n" +
+         "</case>\n" +
+         "<parameter_space>" + p.params + "</parameter_space>\n" +
+         "</simulation>\n";
+}
+
+/// The lines of a text.
+inline std::vector<std::string> lines(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  for (std::string l; std::getline(ss, l);) out.push_back(l);
+  return out;
 }
 
 }  // namespace naut::test

@@ -21,6 +21,8 @@ endfunction()
 nrt_hand_case(hand_case)
 nrt_hand_case(hand_freefall)
 nrt_hand_case(hand_ghosts)
+# Benchmark-sized (not run by CTest): NRT_PROFILE=1 ./hand_dem3d --format none
+nrt_hand_case(hand_dem3d)
 # The same DEM-like case with every loop forced parallel (for the 1-vs-2-threads test).
 nrt_hand_case(hand_case_par)
 

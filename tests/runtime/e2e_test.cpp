@@ -122,10 +122,11 @@ void expect_same_state(const nrt::io::Snapshot& a, const nrt::io::Snapshot& b) {
   }
 }
 
-const std::string hand_case = HAND_CASE, hand_case_par = HAND_CASE_PAR,
-                  freefall = HAND_FREEFALL, ghosts = HAND_GHOSTS;
+const std::string hand_case = HAND_CASE, hand_case_par = HAND_CASE_PAR, freefall = HAND_FREEFALL,
+                  ghosts = HAND_GHOSTS;
 
-// ---- free fall, periodic wrap, cutoff removal ----------------------------------------------------
+// ---- free fall, periodic wrap, cutoff removal
+// ----------------------------------------------------
 
 TEST(E2E, FreeFallIsExactForTheIntegratorAndWraps) {
   const fs::path d = workdir("freefall");
@@ -224,7 +225,8 @@ TEST(E2E, MirroredAndPeriodicGhostsInAPairSum) {
   EXPECT_EQ(val("cnt", 4, 0), 0.0);
 }
 
-// ---- the DEM-like case: reductions, conditions, adaptive dt, restart, threads --------------------
+// ---- the DEM-like case: reductions, conditions, adaptive dt, restart, threads
+// --------------------
 
 TEST(E2E, ReductionConditionAndOutputTimesUnderAdaptiveDt) {
   const fs::path d = workdir("dem");
@@ -250,8 +252,7 @@ TEST(E2E, ReductionConditionAndOutputTimesUnderAdaptiveDt) {
   auto i0 = by_id(s0), i1 = by_id(s);
   int moved = 0;
   for (auto [id, k] : i1) {
-    const bool same =
-        s.r[2 * k] == s0.r[2 * i0[id]] && s.r[2 * k + 1] == s0.r[2 * i0[id] + 1];
+    const bool same = s.r[2 * k] == s0.r[2 * i0[id]] && s.r[2 * k + 1] == s0.r[2 * i0[id] + 1];
     if (s.gid[k] == 5) {
       EXPECT_TRUE(same) << "id " << id;
     }
@@ -285,7 +286,8 @@ TEST(E2E, RestartEqualsTheUninterruptedRunBitForBit) {
   ASSERT_EQ(run(d, hand_case, {"--quiet", "--out", "part", "--max-steps", "237"}).code, 0);
   const auto part = load(d / "part" / "step_000003.vtk");
   EXPECT_EQ(part.step, 237);
-  const Result r = run(d, hand_case, {"--quiet", "--out", "part", "--restart", "part/step_000003.vtk"});
+  const Result r =
+      run(d, hand_case, {"--quiet", "--out", "part", "--restart", "part/step_000003.vtk"});
   ASSERT_EQ(r.code, 0) << r.err;
   expect_same_state(load(d / "part" / "step_000006.vtk"), full);
   EXPECT_NE(r.out.find(std::to_string(full.step - 237) + " steps"), std::string::npos) << r.out;
@@ -293,14 +295,18 @@ TEST(E2E, RestartEqualsTheUninterruptedRunBitForBit) {
   EXPECT_NE(pvd.find("step_000002.vtk"), std::string::npos) << pvd;
   EXPECT_NE(pvd.find("step_000006.vtk"), std::string::npos) << pvd;
   // From a regular output of the full run, in binary VTK and HDF5 too.
-  ASSERT_EQ(run(d, hand_case, {"--quiet", "--out", "again", "--restart", "full/step_000002.vtk"}).code, 0);
+  ASSERT_EQ(
+      run(d, hand_case, {"--quiet", "--out", "again", "--restart", "full/step_000002.vtk"}).code,
+      0);
   expect_same_state(load(d / "again" / "step_000005.vtk"), full);
   ASSERT_EQ(run(d, hand_case, {"--quiet", "--out", "bin", "--format", "vtk-binary"}).code, 0);
-  ASSERT_EQ(run(d, hand_case, {"--quiet", "--out", "bin2", "--restart", "bin/step_000004.vtk"}).code, 0);
+  ASSERT_EQ(
+      run(d, hand_case, {"--quiet", "--out", "bin2", "--restart", "bin/step_000004.vtk"}).code, 0);
   expect_same_state(load(d / "bin2" / "step_000005.vtk"), full);
   ASSERT_EQ(run(d, hand_case, {"--quiet", "--out", "h5", "--format", "hdf5"}).code, 0);
   ASSERT_EQ(run(d, hand_case,
-                {"--quiet", "--out", "h5", "--format", "hdf5", "--restart", "h5/hand_case.h5:step_000001"})
+                {"--quiet", "--out", "h5", "--format", "hdf5", "--restart",
+                 "h5/hand_case.h5:step_000001"})
                 .code,
             0);
   expect_same_state(load(d / "h5" / "hand_case.h5"), full);
@@ -319,7 +325,8 @@ TEST(E2E, OneAndTwoThreadsGiveIdenticalFiles) {
   EXPECT_EQ(slurp(d / "t2" / "step_000005.vtk"), slurp(d / "serial" / "step_000005.vtk"));
 }
 
-// ---- failures, signals, arguments ----------------------------------------------------------------
+// ---- failures, signals, arguments
+// ----------------------------------------------------------------
 
 TEST(E2E, NanExitsTwoNamingEquationFieldParticleAndWritesTheLastGoodState) {
   const fs::path d = workdir("nan");
@@ -335,10 +342,10 @@ TEST(E2E, NanExitsTwoNamingEquationFieldParticleAndWritesTheLastGoodState) {
   for (const auto& f : last.fields)
     for (double x : f.data) ASSERT_TRUE(std::isfinite(x)) << f.name;
   // The replayed state equals a run stopped at that step.
-  ASSERT_EQ(run(d, hand_case, {"--quiet", "--out", "stop", "--max-steps",
-                               std::to_string(last.step)})
-                .code,
-            0);
+  ASSERT_EQ(
+      run(d, hand_case, {"--quiet", "--out", "stop", "--max-steps", std::to_string(last.step)})
+          .code,
+      0);
   auto stopped = load(d / "stop" / "step_000003.vtk");
   const auto* nan_at = stopped.find_global("nan_at");
   ASSERT_NE(nan_at, nullptr);
@@ -365,7 +372,9 @@ TEST(E2E, SigintFinishesTheStepWritesTheStateAndExits130) {
   EXPECT_GT(last.step, 0);
   EXPECT_LT(last.time, 1000.0);
   // and it restarts.
-  EXPECT_EQ(run(d, hand_case, {"--quiet", "--restart", files.back().string(), "--max-steps", "3"}).code, 0);
+  EXPECT_EQ(
+      run(d, hand_case, {"--quiet", "--restart", files.back().string(), "--max-steps", "3"}).code,
+      0);
 }
 
 TEST(E2E, UnwritableOutputAndBadFlagsExitOne) {
@@ -379,11 +388,11 @@ TEST(E2E, UnwritableOutputAndBadFlagsExitOne) {
   EXPECT_NE(r.err.find("unknown option '--bogus'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("usage:"), std::string::npos) << r.err;
   for (auto args : std::vector<std::vector<std::string>>{{"--threads", "0"},
-                                                          {"--format", "png"},
-                                                          {"--end-time"},
-                                                          {"--max-steps", "-3"},
-                                                          {"stray"},
-                                                          {"--restart", "missing.vtk"}}) {
+                                                         {"--format", "png"},
+                                                         {"--end-time"},
+                                                         {"--max-steps", "-3"},
+                                                         {"stray"},
+                                                         {"--restart", "missing.vtk"}}) {
     r = run(d, hand_case, args);
     EXPECT_EQ(r.code, 1) << args[0];
     EXPECT_NE(r.err.find("error:"), std::string::npos) << r.err;

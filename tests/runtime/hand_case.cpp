@@ -152,7 +152,7 @@ struct Case {
       if (P.gid[i] == 0) P.v[i] = nrt::euler(P.v[i], P.a[i] + g, s.dt);
     if (!s.finite(P.v, "the equation at hand_case.ntl:22", "v")) return nrt::Status::failed;
 
-    // r = euler(r, v, dt) where gid == 0      [writing r: check, then confine + mark the grid]
+      // r = euler(r, v, dt) where gid == 0      [writing r: check, then confine + mark the grid]
 #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)
     for (int i = 0; i < n; ++i)
       if (P.gid[i] == 0) P.r[i] = nrt::euler(P.r[i], P.v[i], s.dt);
@@ -162,8 +162,7 @@ struct Case {
 
     // E = sum(0.5 * m * dot(v, v))
     G.E = nrt::reduce_sum(n2, [&](int i) { return 0.5 * m * nrt::dot(P.v[i], P.v[i]); });
-    if (!s.finite_global(G.E, "the equation at hand_case.ntl:24", "E"))
-      return nrt::Status::failed;
+    if (!s.finite_global(G.E, "the equation at hand_case.ntl:24", "E")) return nrt::Status::failed;
 
     // vmax = max(norm(v))
     G.vmax = nrt::reduce_max(n2, [&](int i) { return nrt::norm(P.v[i]); });
@@ -196,4 +195,6 @@ struct Case {
   }
 };
 
-int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }
+int main(int argc, char** argv) {
+  return nrt::run<Case>(argc, argv);
+}

@@ -5,8 +5,8 @@
 //   const g = [0, 0, -9.81]
 //   param vx = 0.3, vy = -0.7
 //   var dt = 1/64
-//   domain { cell = 0.25  min = [0, 0, -4]  max = [1, 1, 4]  boundary = [periodic, periodic, cutoff] }
-//   particles top = lattice(origin = [0, 0, 2], size = [1, 1, 0.25], spacing = 0.25)
+//   domain { cell = 0.25  min = [0, 0, -4]  max = [1, 1, 4]  boundary = [periodic, periodic,
+//   cutoff] } particles top = lattice(origin = [0, 0, 2], size = [1, 1, 0.25], spacing = 0.25)
 //   particles low = lattice(origin = [0, 0, -3.5], size = [1, 1, 0.5], spacing = [0.25, 0.25, 0.5])
 //   field v : vector = [vx, vy, 0]
 //   step {
@@ -75,7 +75,7 @@ struct Case {
 #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)
     for (int i = 0; i < n; ++i) P.v[i] = nrt::euler(P.v[i], g, s.dt);
     if (!s.finite(P.v, "the equation at hand_freefall.ntl:11", "v")) return nrt::Status::failed;
-    // r = euler(r, v, dt)
+      // r = euler(r, v, dt)
 #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)
     for (int i = 0; i < n; ++i) P.r[i] = nrt::euler(P.r[i], P.v[i], s.dt);
     if (!s.finite(P.r, "the equation at hand_freefall.ntl:12", "r")) return nrt::Status::failed;
@@ -83,7 +83,11 @@ struct Case {
     return nrt::Status::ok;
   }
 
-  static double output_interval(const nrt::State<Case>&) { return 0.25; }
+  static double output_interval(const nrt::State<Case>&) {
+    return 0.25;
+  }
 };
 
-int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }
+int main(int argc, char** argv) {
+  return nrt::run<Case>(argc, argv);
+}

@@ -109,7 +109,11 @@ struct Case {
     return nrt::Status::ok;
   }
 
-  static double output_interval(const nrt::State<Case>&) { return 1.0; }
+  static double output_interval(const nrt::State<Case>&) {
+    return 1.0;
+  }
 };
 
-int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }
+int main(int argc, char** argv) {
+  return nrt::run<Case>(argc, argv);
+}

@@ -53,14 +53,30 @@ void check_family(const char* name) {
   }
 }
 
-TEST(Kernels, Quadratic) { check_family<nrt::kernels::quadratic>("quadratic"); }
-TEST(Kernels, Cubic) { check_family<nrt::kernels::cubic>("cubic"); }
-TEST(Kernels, WendlandC2) { check_family<nrt::kernels::wendland_c2>("wendland_c2"); }
-TEST(Kernels, WendlandC4) { check_family<nrt::kernels::wendland_c4>("wendland_c4"); }
-TEST(Kernels, Quintic) { check_family<nrt::kernels::quintic>("quintic"); }
-TEST(Kernels, Gaussian) { check_family<nrt::kernels::gaussian>("gaussian"); }
-TEST(Kernels, Tophat) { check_family<nrt::kernels::tophat>("tophat"); }
-TEST(Kernels, Cone) { check_family<nrt::kernels::cone>("cone"); }
+TEST(Kernels, Quadratic) {
+  check_family<nrt::kernels::quadratic>("quadratic");
+}
+TEST(Kernels, Cubic) {
+  check_family<nrt::kernels::cubic>("cubic");
+}
+TEST(Kernels, WendlandC2) {
+  check_family<nrt::kernels::wendland_c2>("wendland_c2");
+}
+TEST(Kernels, WendlandC4) {
+  check_family<nrt::kernels::wendland_c4>("wendland_c4");
+}
+TEST(Kernels, Quintic) {
+  check_family<nrt::kernels::quintic>("quintic");
+}
+TEST(Kernels, Gaussian) {
+  check_family<nrt::kernels::gaussian>("gaussian");
+}
+TEST(Kernels, Tophat) {
+  check_family<nrt::kernels::tophat>("tophat");
+}
+TEST(Kernels, Cone) {
+  check_family<nrt::kernels::cone>("cone");
+}
 
 TEST(Kernels, KnownValues) {
   // Cubic spline at d = 0 in 3-D: 1/(pi h^3) with h = R/2.

@@ -4,11 +4,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <random>
 #include <utility>
 #include <vector>
 
 #include "nrt/case.hpp"
+#include "nrt/io.hpp"
 
 namespace {
 
@@ -94,11 +98,15 @@ std::vector<std::vector<std::pair<long, double>>> brute(const nrt::Domain<D>& do
           if (choice == 0) continue;
           const double L = dom.max[a] - dom.min[a];
           switch (dom.boundary[a]) {
-            case Boundary::periodic: x[a] += choice == 1 ? L : -L; break;
+            case Boundary::periodic:
+              x[a] += choice == 1 ? L : -L;
+              break;
             case Boundary::symmetric:
               x[a] = choice == 1 ? 2 * dom.min[a] - x[a] : 2 * dom.max[a] - x[a];
               break;
-            case Boundary::cutoff: ok = false; break;
+            case Boundary::cutoff:
+              ok = false;
+              break;
           }
         }
         if (!ok) continue;
@@ -121,8 +129,7 @@ void check_against_brute(const Boundary (&b)[D], unsigned seed, int n, double ra
   std::mt19937 gen(seed);
   std::vector<nrt::Vec<D>> pos(n);
   for (auto& x : pos)
-    for (int a = 0; a < D; ++a)
-      x[a] = std::uniform_real_distribution<double>(lo[a], hi[a])(gen);
+    for (int a = 0; a < D; ++a) x[a] = std::uniform_real_distribution<double>(lo[a], hi[a])(gen);
   place(s, pos);
   const auto& nb = s.neighbours();
   ASSERT_EQ(s.n, n);
@@ -166,8 +173,7 @@ TEST(Neighbours, BruteForce2D) {
 }
 
 TEST(Neighbours, BruteForce3D) {
-  check_against_brute<3>({Boundary::periodic, Boundary::symmetric, Boundary::cutoff}, 8, 600,
-                         0.23);
+  check_against_brute<3>({Boundary::periodic, Boundary::symmetric, Boundary::cutoff}, 8, 600, 0.23);
   check_against_brute<3>({Boundary::symmetric, Boundary::symmetric, Boundary::symmetric}, 9, 500,
                          0.23);
   check_against_brute<3>({Boundary::periodic, Boundary::periodic, Boundary::periodic}, 10, 500,
@@ -188,9 +194,9 @@ TEST(Neighbours, MirroredGhostFlipsNormalComponent) {
   const int g = s.n;
   EXPECT_EQ(s.p.id[g], 0);
   EXPECT_EQ(s.p.r[g], (nrt::Vec<2>{{0.5, -0.05}}));
-  EXPECT_EQ(s.p.v[g], (nrt::Vec<2>{{1, -2}}));                 // normal (y) component flipped
-  EXPECT_EQ(s.p.A[g], (nrt::Mat<2>{{{1, -2}, {-11, 12}}}));    // F A F, F = diag(1, -1)
-  EXPECT_EQ(s.p.w[g], -1.0);                                   // antisymmetric: negated
+  EXPECT_EQ(s.p.v[g], (nrt::Vec<2>{{1, -2}}));               // normal (y) component flipped
+  EXPECT_EQ(s.p.A[g], (nrt::Mat<2>{{{1, -2}, {-11, 12}}}));  // F A F, F = diag(1, -1)
+  EXPECT_EQ(s.p.w[g], -1.0);                                 // antisymmetric: negated
   EXPECT_EQ(s.p.tag[g], 0.0);
 }
 
@@ -313,10 +319,10 @@ TEST(State, LatticeCountsAndPositions) {
   TestState<2> s;
   s.setup(make_info<2>(nrt::Vec<2>{{0, 0}}, nrt::Vec<2>{{1, 1}}, 0.2,
                        {Boundary::cutoff, Boundary::cutoff}));
-  const nrt::Range a = s.add_lattice(nrt::Vec<2>{{0, 0}}, nrt::Vec<2>{{0.3, 0.2}},
-                                     nrt::Vec<2>{{0.1, 0.1}}, 4);
-  const nrt::Range b = s.add_lattice(nrt::Vec<2>{{0.5, 0.5}}, nrt::Vec<2>{{0.25, 0.1}},
-                                     nrt::Vec<2>::splat(0.1), 1);
+  const nrt::Range a =
+      s.add_lattice(nrt::Vec<2>{{0, 0}}, nrt::Vec<2>{{0.3, 0.2}}, nrt::Vec<2>{{0.1, 0.1}}, 4);
+  const nrt::Range b =
+      s.add_lattice(nrt::Vec<2>{{0.5, 0.5}}, nrt::Vec<2>{{0.25, 0.1}}, nrt::Vec<2>::splat(0.1), 1);
   EXPECT_EQ(a.begin, 0);
   EXPECT_EQ(a.end, 6);  // floor(0.3/0.1 + 1e-9) = 3 by 2
   EXPECT_EQ(b.begin, 6);
@@ -348,6 +354,67 @@ TEST(State, FiniteChecksNameFieldAndParticle) {
   s.g.dt = -1;
   EXPECT_FALSE(s.positive_dt("equation 'dt'"));
   EXPECT_NE(s.error().find("dt = -1"), std::string::npos) << s.error();
+}
+
+TEST(State, PointsAndSnapshotSets) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(NAUT_BINARY_DIR) / "tests" / "runtime" / "sets_work";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "pts.xyz") << "# two points\n0.25 0.5\n0.75 0.5\n";
+  TestState<2> s;
+  auto info = make_info<2>(nrt::Vec<2>{{0, 0}}, nrt::Vec<2>{{1, 1}}, 0.2,
+                           {Boundary::cutoff, Boundary::cutoff});
+  const std::string base = dir.string();
+  info.source_dir = base.c_str();
+  s.setup(info);
+  s.add_lattice(nrt::Vec<2>{{0, 0}}, nrt::Vec<2>{{0.2, 0.1}}, nrt::Vec<2>::splat(0.1), 0);
+  const nrt::Range pts = s.add_points("pts.xyz", 7);
+  ASSERT_FALSE(s.has_error()) << s.error();
+  EXPECT_EQ(pts.begin, 2);
+  EXPECT_EQ(pts.end, 4);
+  EXPECT_EQ(s.p.r[3], (nrt::Vec<2>{{0.75, 0.5}}));
+  EXPECT_EQ(s.p.gid[2], 7);
+  EXPECT_EQ(s.p.id[3], 3);
+  // A snapshot of ours: positions, gids and the fields it has, by name.
+  for (int i = 0; i < s.n; ++i) {
+    s.p.v[i] = nrt::Vec<2>{{1.0 * i, -1.0 * i}};
+    s.p.tag[i] = 5.0 + i;
+  }
+  nrt::io::SnapshotView v;
+  v.dim = 2;
+  v.n = 4;
+  v.r = &s.p.r[0][0];
+  v.id = s.p.id.data();
+  v.gid = s.p.gid.data();
+  v.fields.push_back({"v", 3, 2, &s.p.v[0][0]});
+  v.fields.push_back({"tag", 1, 1, s.p.tag.data()});
+  ASSERT_FALSE(nrt::io::write_vtk((dir / "snap.vtk").string(), v, true).has_value());
+  TestState<2> t;
+  t.setup(info);
+  const nrt::Range snap = t.add_snapshot("snap.vtk", -1);
+  ASSERT_FALSE(t.has_error()) << t.error();
+  EXPECT_EQ(snap.end, 4);
+  EXPECT_TRUE(snap.loaded("v"));
+  EXPECT_TRUE(snap.loaded("tag"));
+  EXPECT_FALSE(snap.loaded("w"));
+  EXPECT_EQ(t.p.v[3], (nrt::Vec<2>{{3, -3}}));
+  EXPECT_EQ(t.p.tag[2], 7.0);
+  EXPECT_EQ(t.p.gid[2], 7);  // the file's gid (gid < 0)
+  EXPECT_EQ(t.p.r[1], s.p.r[1]);
+  const nrt::Range again = t.add_snapshot("snap.vtk", 2);
+  EXPECT_EQ(t.p.gid[again.begin + 2], 2);
+  EXPECT_EQ(t.p.id[again.begin], 4);  // ids continue in creation order
+  // Errors are set-up errors naming the file.
+  t.add_points("missing.xyz", 0);
+  ASSERT_TRUE(t.has_error());
+  EXPECT_NE(t.error().find("missing.xyz"), std::string::npos) << t.error();
+  TestState<3> u;
+  u.setup(make_info<3>(nrt::Vec<3>{}, nrt::Vec<3>::splat(1), 0.2,
+                       {Boundary::cutoff, Boundary::cutoff, Boundary::cutoff}));
+  u.source_dir = base;
+  u.add_snapshot("snap.vtk", 0);
+  EXPECT_NE(u.error().find("2-D snapshot in a 3-D case"), std::string::npos) << u.error();
 }
 
 TEST(State, ParamOverrides) {

@@ -97,7 +97,9 @@ TEST(Reduce, SameBitsOnOneAndTwoThreads) {
   EXPECT_EQ(0, std::memcmp(&v1, &v2, sizeof v1));
   auto mat_mean = [](int threads) {
     omp_set_num_threads(threads);
-    return nrt::reduce_mean(9000, [](int i) { return nrt::Mat<2>{{{i * 1.0, 1}, {std::sin(i), 2}}}; });
+    return nrt::reduce_mean(9000, [](int i) {
+      return nrt::Mat<2>{{{i * 1.0, 1}, {std::sin(i), 2}}};
+    });
   };
   const nrt::Mat<2> m1 = mat_mean(1), m2 = mat_mean(2);
   EXPECT_EQ(0, std::memcmp(&m1, &m2, sizeof m1));
@@ -110,12 +112,11 @@ TEST(Reduce, Values) {
   const int n = 10000;
   EXPECT_DOUBLE_EQ(nrt::reduce_sum(n, [](int i) { return double(i); }), n * (n - 1) / 2.0);
   EXPECT_DOUBLE_EQ(nrt::reduce_mean(n, [](int i) { return double(i); }), (n - 1) / 2.0);
-  EXPECT_DOUBLE_EQ(nrt::reduce_max(n, [](int i) { return std::sin(i * 1.0); }),
-                   [] {
-                     double m = -1e300;
-                     for (int i = 0; i < 10000; ++i) m = std::max(m, std::sin(i * 1.0));
-                     return m;
-                   }());
+  EXPECT_DOUBLE_EQ(nrt::reduce_max(n, [](int i) { return std::sin(i * 1.0); }), [] {
+    double m = -1e300;
+    for (int i = 0; i < 10000; ++i) m = std::max(m, std::sin(i * 1.0));
+    return m;
+  }());
   EXPECT_DOUBLE_EQ(nrt::reduce_min(n, [](int i) { return i == 7777 ? -5.0 : 1.0; }), -5.0);
   EXPECT_EQ(nrt::reduce_max(0, [](int) { return 1.0; }), -INFINITY);
   EXPECT_EQ(nrt::reduce_min(0, [](int) { return 1.0; }), INFINITY);

@@ -70,20 +70,20 @@ class Instantiator {
     if (auto* r = std::get_if<ast::PairRef>(&e.node); r && r->symbol < 0) {
       if (int p = param_index(f.params, r->name); p >= 0) {
         const ast::Side side = r->side;
-        replace_at_side(e, *c.args[static_cast<std::size_t>(p)], side);
+        replace_at_side(e, *c.args[static_cast<std::size_t>(p)], side, false);
         return;
       }
     }
     for_each_child(e, [&](Expr& child) { substitute_fn(child, f, c); });
   }
 
-  /// Replaces `X[side]` (e) by the argument of X at that side. A plain name argument takes the
-  /// place (and range) of `X[side]`, so messages about it point into the body.
-  void replace_at_side(Expr& e, const Expr& argument, ast::Side side) {
+  /// Replaces `X[side]` (e) by the argument of X at that side, keeping the argument's ranges,
+  /// except that with `body_range` a plain name argument takes the range of `X[side]` (a pair
+  /// parameter bound to a field: messages about `m[j]` then point at `m[j]` in the body).
+  void replace_at_side(Expr& e, const Expr& argument, ast::Side side, bool body_range) {
     const SourceRange written = e.range;
     e = std::move(*ast::clone(argument));
-    if (std::holds_alternative<ast::NameRef>(e.node) || std::holds_alternative<ast::PairRef>(e.node))
-      e.range = written;
+    if (body_range && std::holds_alternative<ast::NameRef>(e.node)) e.range = written;
     to_side(e, side);
   }
 
@@ -255,7 +255,7 @@ class Instantiator {
       ctx_.error(e.range, "'" + r.name + "[j]' cannot be used in the plus term: it is evaluated once per particle i");
       e = std::move(*ast::clone(arg(s, p)));
     } else {
-      replace_at_side(e, arg(s, p), side);
+      replace_at_side(e, arg(s, p), side, true);
     }
   }
 

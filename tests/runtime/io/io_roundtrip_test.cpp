@@ -114,6 +114,13 @@ TEST(RoundTripHdf5, RestartReplacesLaterStepsAndKeepsEarlierOnes) {
   EXPECT_EQ(error_of(read_snapshot(path + ":step_000001")), "");
   EXPECT_EQ(error_of(read_snapshot(path + ":step_000003")),
             path + ": no output step 'step_000003'");
+  const std::string xdmf = read_text(dir.file("c.xdmf"));
+  std::size_t grids = 0;
+  for (auto at = xdmf.find("<Grid Name=\"step_"); at != std::string::npos;
+       at = xdmf.find("<Grid Name=\"step_", at + 1))
+    ++grids;
+  EXPECT_EQ(grids, 3u);
+  EXPECT_NE(xdmf.find("NumberOfElements=\"8\""), std::string::npos);
   // A fresh open (no keep_existing) starts a new file.
   H5Series fresh;
   ASSERT_EQ(fresh.open(path), std::nullopt);
@@ -141,6 +148,16 @@ TEST(RoundTripHdf5, IncompleteGroupIsIgnoredAndReported) {
             path +
                 ":step_000050: incomplete output step (the run was interrupted while "
                 "writing it)");
+  EXPECT_EQ(read_text(dir.file("c.xdmf")).find("step_000050"), std::string::npos);
+  // A restarted series that reaches index 50 replaces the incomplete group.
+  H5Series again;
+  ASSERT_EQ(again.open(path, true), std::nullopt);
+  Snapshot later = make_snapshot(2, 4, 3);
+  later.output_index = 50;
+  ASSERT_EQ(again.append(later.view()), std::nullopt);
+  auto replaced = read_snapshot(path + ":step_000050");
+  ASSERT_EQ(error_of(replaced), "");
+  expect_same(later, std::get<Snapshot>(replaced));
 }
 
 TEST(RoundTripVtk, AsciiUsesShortestExactNumbers) {

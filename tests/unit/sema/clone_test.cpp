@@ -29,7 +29,7 @@ TEST(Clone, CopiesNodesRangesAndAnnotations) {
   EXPECT_NE(cc.expansion.get(), std::get<Call>(e->node).expansion.get());
   EXPECT_EQ(std::get<NumberLit>(std::get<Binary>(cc.expansion->node).lhs->node).spelling, "2");
   // The copy is deep: changing it leaves the original alone.
-  std::get<NameRef>(cc.args[0]->node).name = "w";
+  std::get<NameRef>(cc.args[0]->node).name.assign(1, 'w');
   EXPECT_EQ(std::get<NameRef>(std::get<Call>(e->node).args[0]->node).name, "v");
   EXPECT_EQ(clone(ExprPtr{}), nullptr);
 }

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for the sema unit tests: analyse an inline case and inspect the result.
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,6 +38,14 @@ std::unique_ptr<Analysis> analyze_text(
 /// test appends declarations and a step block.
 std::string case_2d(const std::string& body);
 std::string case_3d(const std::string& body);
+
+/// A compact, fully parenthesised form of an expression: `(2 * m[j])`, `f(x)`, `[a, b]`,
+/// `(c ? a : b)`; fn calls print their expansion as `f(x){...}`.
+std::string show(const ast::Expr& e);
+
+/// Calls `f` on every Expr reachable from what the program evaluates: the sites' expressions,
+/// fn expansions and pair instances (not fn call arguments, which are left as written).
+void for_each_evaluated(const ast::Program& p, const std::function<void(const ast::Expr&)>& f);
 
 /// Whether `haystack` holds a message containing `needle`.
 bool has(const std::vector<std::string>& haystack, const std::string& needle);
