@@ -20,13 +20,9 @@ struct Cloner {
   Node operator()(const BoolLit& b) const { return b; }
   Node operator()(const NameRef& n) const { return n; }
   Node operator()(const PairRef& p) const { return p; }
-  Node operator()(const Member& m) const {
-    return Member{clone(m.base), m.member, m.member_range};
-  }
+  Node operator()(const Member& m) const { return Member{clone(m.base), m.member, m.member_range}; }
   Node operator()(const Unary& u) const { return Unary{u.op, clone(u.operand)}; }
-  Node operator()(const Binary& b) const {
-    return Binary{b.op, clone(b.lhs), clone(b.rhs)};
-  }
+  Node operator()(const Binary& b) const { return Binary{b.op, clone(b.lhs), clone(b.rhs)}; }
   Node operator()(const Conditional& c) const {
     return Conditional{clone(c.cond), clone(c.then_expr), clone(c.else_expr)};
   }

@@ -250,9 +250,11 @@ void emit_info(Gen& g) {
   g.w.line("ci.source_dir = " + cpp_string(g.opt.source_dir) + ";");
   emit_domain(g);
   if (g.p.run && g.p.run->value) {
-    const std::string v = g.ex.emit(*g.p.run->value, global_ctx());
-    if (g.p.run->kind == ast::RunKind::until_time) g.w.line("ci.end_time = " + v + ";");
-    else g.w.line("ci.end_steps = static_cast<std::int64_t>(" + v + ");");
+    if (g.p.run->kind == ast::RunKind::until_time)
+      g.w.line("ci.end_time = " + g.ex.emit(*g.p.run->value, global_ctx()) + ";");
+    else
+      g.w.line("ci.end_steps = " + g.ex.integer(*g.p.run->value, "std::int64_t", global_ctx()) +
+               ";");
   }
   std::string format = "vtk";
   if (g.p.output && g.p.output->format) format = g.p.output->format->name;
@@ -260,8 +262,7 @@ void emit_info(Gen& g) {
     format = "vtk";
   g.w.line("ci.format = nrt::Format::" + format + ";");
   if (g.p.seed && g.p.seed->value)
-    g.w.line("ci.seed = static_cast<std::uint64_t>(" + g.ex.emit(*g.p.seed->value, global_ctx()) +
-             ");");
+    g.w.line("ci.seed = " + g.ex.integer(*g.p.seed->value, "std::uint64_t", global_ctx()) + ";");
   g.w.line("return ci;");
   g.w.close();
 }

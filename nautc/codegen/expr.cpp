@@ -141,6 +141,18 @@ std::string ExprEmitter::name_ref(int s, const std::string& spelled,
   return spelled;
 }
 
+std::string ExprEmitter::integer(const Expr& e, const char* type, const ExprContext& ctx) const {
+  double v = 0;
+  bool known = false;
+  if (const auto* n = std::get_if<ast::NumberLit>(&e.node)) known = true, v = n->value;
+  const int s = lower::symbol_of(p_, e);
+  if (!known && s >= 0 && p_.symbols[s].kind == SymbolKind::const_ && p_.symbols[s].value)
+    known = true, v = p_.symbols[s].value->scalar();
+  if (known && v == std::floor(v) && std::fabs(v) < 9e15)
+    return fmt::format("{}", static_cast<long long>(v));
+  return fmt::format("static_cast<{}>({})", type, emit(e, ctx));
+}
+
 int ExprEmitter::int_arg(const Expr& e) const {
   if (const auto* n = std::get_if<ast::NumberLit>(&e.node)) return static_cast<int>(n->value);
   int s = lower::symbol_of(p_, e);

@@ -54,6 +54,8 @@ class ExprEmitter {
     s += std::to_string(id);
     return s;
   }
+  /// `e` as a C++ integer expression of type `type` (a plain literal when it is a known integer).
+  std::string integer(const ast::Expr& e, const char* type, const ExprContext& ctx) const;
   /// A folded constant value as a C++ literal of its shape.
   std::string const_value(const ast::ConstValue& v) const;
   /// The kernel struct for a kernel id ("nrt::kernels::cubic<3>").

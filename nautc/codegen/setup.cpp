@@ -29,7 +29,7 @@ ExprContext particle_ctx() {
 void emit_set(Gen& g, const ast::ParticlesDecl& d, int k) {
   ExprContext gc;
   gc.user_dt = true;
-  std::string gid = d.gid ? "static_cast<std::int32_t>(" + g.ex.emit(*d.gid, gc) + ")"
+  std::string gid = d.gid ? g.ex.integer(*d.gid, "std::int32_t", gc)
                           : std::to_string(d.source == ast::SetSource::snapshot ? -1 : k);
   const Type vec = Type::vector(g.p.dimensions);
   g.line_directive(d.name.range);

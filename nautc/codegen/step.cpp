@@ -56,8 +56,12 @@ class LoopWriter {
     w.line(header());
     w.open("{");
     prologue();
-    w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
-    w.directive("#pragma omp parallel for schedule(static) reduction(| : bad)");
+    if (loop_.body.empty()) {
+      w.directive("#pragma omp parallel for schedule(static)");
+    } else {
+      w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
+      w.directive("#pragma omp parallel for schedule(static) reduction(| : bad)");
+    }
     w.open("for (int i = 0; i < n; ++i) {");
     if (!loop_.sums.empty()) sums();
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
@@ -220,6 +224,7 @@ class LoopWriter {
     for (const auto& a : loop_.body)
       if (a.buffered && swapped.insert(a.symbol).second)
         w.line(fmt::format("{}.swap({});", g_.ex.field_array(a.symbol), g_.ex.buffer(a.symbol)));
+    if (loop_.body.empty()) return;
     w.open("if (bad != 0u) {");
     for (std::size_t k = 0; k < loop_.body.size(); ++k) {
       const Assign& a = loop_.body[k];

@@ -26,6 +26,9 @@ std::string generate(const FrontEnd& fe, const CompileArgs& a) {
   co.case_name = file_stem(a.input);
   co.source_name = std::filesystem::path(a.input).filename().string();
   co.line_directives = a.line_directives;
+  std::error_code ec;
+  const auto dir = std::filesystem::weakly_canonical(std::filesystem::absolute(parent_dir(a.input)), ec);
+  co.source_dir = ec ? parent_dir(a.input) : dir.string();
   return generate_cpp(fe.loops, fe.sources, co);
 }
 

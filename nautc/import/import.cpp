@@ -14,7 +14,10 @@ bool import_xml(std::uint32_t xml_file, Diagnostics& diags, ast::Module& out,
                 ImportReport& report) {
   xml::Importer importer(xml_file, diags, report);
   ast::Module module;
-  if (!importer.run(module)) return false;
+  if (!importer.run(module)) {
+    report.entries.clear();  // nothing is written on error
+    return false;
+  }
   out = std::move(module);
   return true;
 }
@@ -34,6 +37,26 @@ std::string trim(const std::string& s) {
   while (b < e && std::isspace(static_cast<unsigned char>(s[b]))) ++b;
   while (e > b && std::isspace(static_cast<unsigned char>(s[e - 1]))) --e;
   return s.substr(b, e - b);
+}
+
+/// A comment line that cannot end early: control characters and Unicode line breaks (which a
+/// lexer might take for the end of the `//` comment) become spaces.
+std::string comment_safe(const std::string& s) {
+  std::string out;
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    auto c = static_cast<unsigned char>(s[k]);
+    bool nel = c == 0xC2 && k + 1 < s.size() && static_cast<unsigned char>(s[k + 1]) == 0x85;
+    bool ls = c == 0xE2 && k + 2 < s.size() && static_cast<unsigned char>(s[k + 1]) == 0x80 &&
+              (static_cast<unsigned char>(s[k + 2]) == 0xA8 ||
+               static_cast<unsigned char>(s[k + 2]) == 0xA9);
+    if (c < 0x20 || c == 0x7F || nel || ls) {
+      out += ' ';
+      k += nel ? 1 : ls ? 2 : 0;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  return out;
 }
 
 template <class F>
@@ -76,8 +99,10 @@ bool Importer::run(ast::Module& out) {
   fix_equation_errata(eqs_, report_, field_names);
   convert_globals();
   convert_domain();
-  if (xml_.initial_condition.present) hot_start();
-  else convert_grids();
+  if (xml_.initial_condition.present)
+    hot_start();
+  else
+    convert_grids();
   convert_fields();
   convert_equations();
   convert_parameters();
@@ -131,8 +156,9 @@ void Importer::declare_one(const Leaf& leaf, SymKind kind) {
     note(leaf.line, "constant `dt` imported as `var dt`: the time step is a var in .ntl");
     kind = SymKind::variable;
   } else if (is_original_builtin(xml_name) && !(xml_name == "dt" && kind == SymKind::variable)) {
-    diags_.error(leaf.tag_range, "`" + xml_name + "` is a built-in name of the original format; "
-                                                  "it cannot be declared");
+    diags_.error(leaf.tag_range, "`" + xml_name +
+                                     "` is a built-in name of the original format; "
+                                     "it cannot be declared");
     return;
   }
   auto same = [&](const Symbol& s) { return s.xml_name == xml_name; };
@@ -215,7 +241,8 @@ std::optional<Tensor> Importer::lookup_value(const std::string& xml_name, std::s
     why = "`" + xml_name + "` is defined in terms of itself";
     return std::nullopt;
   }
-  auto d = std::find_if(decls_.begin(), decls_.end(), [&](const Decl& x) { return x.symbol == index; });
+  auto d =
+      std::find_if(decls_.begin(), decls_.end(), [&](const Decl& x) { return x.symbol == index; });
   std::optional<Tensor> v;
   if (d != decls_.end() && d->value) {
     evaluating_.insert(index);
@@ -265,7 +292,8 @@ void Importer::convert_fields() {
     f.name = ast::Ident{s.name, d.leaf->tag_range};
     if (d.leaf->symmetric) {
       std::string v = trim(d.leaf->symmetric->text);
-      if (v == "false" || v == "0") f.antisymmetric = true;
+      if (v == "false" || v == "0")
+        f.antisymmetric = true;
       else if (v != "true" && v != "1")
         diags_.error(d.leaf->symmetric->whole(),
                      "`symmetric` must be true or false, not `" + v + "`");
@@ -337,17 +365,16 @@ ast::ExprPtr Importer::equation_rhs(const EquationText& q, const Symbol* target)
   if (lhs != OShape::unknown && rhs != OShape::unknown && rhs != OShape::row && lhs != rhs) {
     const char* words[] = {"a value", "a scalar", "a vector", "a matrix", "a row"};
     diags_.error(q.rhs->range, std::string("cannot assign ") + words[static_cast<int>(rhs)] +
-                                   " to `" + q.lhs + "`, which is " +
-                                   words[static_cast<int>(lhs)]);
+                                   " to `" + q.lhs + "`, which is " + words[static_cast<int>(lhs)]);
     return nullptr;
   }
   const OExpr& r = *q.rhs;
   auto is = [&](const OExpr& x, const std::string& n) {
     return x.kind == OExpr::Kind::name && x.text == n;
   };
-  if (target && target->kind == SymKind::variable && r.kind == OExpr::Kind::binary &&
-      r.op == '+' && ((is(r.args[0], q.lhs) && is(r.args[1], "dt")) ||
-                      (is(r.args[0], "dt") && is(r.args[1], q.lhs))))
+  if (target && target->kind == SymKind::variable && r.kind == OExpr::Kind::binary && r.op == '+' &&
+      ((is(r.args[0], q.lhs) && is(r.args[1], "dt")) ||
+       (is(r.args[0], "dt") && is(r.args[1], q.lhs))))
     note(q.line, "variable `" + q.lhs + "` counts time (`" + q.lhs + "=" + r.source +
                      "`): kept as an ordinary var; .ntl has the built-in time `t`");
   return as_value(std::move(*c), ctx_, q.rhs->range);
@@ -397,8 +424,9 @@ void Importer::report_literals() {
   for (auto& [leaf, e] : parsed_)
     if (e) check(*e);
   if (first)
-    note(first, "numbers are read in double precision; the original parsed literals in single "
-                "precision (stof)");
+    note(first,
+         "numbers are read in double precision; the original parsed literals in single "
+         "precision (stof)");
 }
 
 // ------------------------------------------------------------------ the module
@@ -420,6 +448,13 @@ void Importer::assemble(ast::Module& out) {
 
   std::stable_sort(report_.entries.begin(), report_.entries.end(),
                    [](const auto& a, const auto& b) { return a.line < b.line; });
+  for (auto& e : report_.entries) e.text = comment_safe(e.text);
+  for (ast::Item& item : out.items) {
+    for (std::string& c : item.comments) c = comment_safe(c);
+    if (auto* step = std::get_if<ast::StepDecl>(&item.node))
+      for (ast::Equation& eq : step->equations)
+        for (std::string& c : eq.comments) c = comment_safe(c);
+  }
   std::vector<std::string> block;
   block.push_back("Imported from " + p.filename().string() +
                   " (Nauticle XML, 2017 form) by nautc import.");

@@ -2,9 +2,9 @@
 /// The XML importer, the second front end: an original Nauticle XML form → ast::Module.
 ///
 /// Needs: the XML file registered in `sources` (diagnostics point into it as CASE.xml:LINE:COL).
-/// Guarantees: on success, a Module that prints (ast::print_module) as a case nautc compiles without
-/// edits, and `report` lists every correction, interpretation and dropped entry with its XML line;
-/// on error, diagnostics in `diags` and no output.
+/// Guarantees: on success, a Module that prints (ast::print_module) as a case nautc compiles
+/// without edits, and `report` lists every correction, interpretation and dropped entry with its
+/// XML line; on error, diagnostics in `diags` and no output.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -35,11 +35,13 @@ std::string plain(const std::string& s) {
   return out;
 }
 
-bool same_step(double a, double b) { return std::abs(a - b) <= 1e-12 * std::abs(b); }
+bool same_step(double a, double b) {
+  return std::abs(a - b) <= 1e-12 * std::abs(b);
+}
 
 }  // namespace
 
-ExprPtr Importer::whole(const Leaf& leaf) {
+ExprPtr Importer::whole_value(const Leaf& leaf) {
   auto c = parsed(leaf) ? convert(*parsed(leaf), ctx_) : std::nullopt;
   return c ? as_value(std::move(*c), ctx_, leaf.value.whole()) : nullptr;
 }
@@ -55,8 +57,8 @@ bool Importer::lattice_inputs(const Section& g, LatticeInputs& in) {
   if (!p || !s || !d || !o) return false;
   auto fits = [&](const Tensor& t, const Leaf* l, bool broadcast) {
     if (!l || (t.cols == 1 && t.rows == dim_) || (broadcast && t.is_scalar())) return true;
-    diags_.error(l->value.whole(), "<" + l->tag + "> needs one value per dimension (" +
-                                       std::to_string(dim_) + ")");
+    diags_.error(l->value.whole(),
+                 "<" + l->tag + "> needs one value per dimension (" + std::to_string(dim_) + ")");
     return false;
   };
   bool ok = fits(*p, in.pos, false) & fits(*s, in.size, false) & fits(*d, in.dist, true) &
@@ -68,71 +70,73 @@ bool Importer::lattice_inputs(const Section& g, LatticeInputs& in) {
   return ok;
 }
 
-void Importer::convert_lattice(const Section& g, std::size_t index, int gid) {
-  LatticeInputs in;
-  if (!lattice_inputs(g, in)) return;
-  const SourceRange r = g.range;
+bool Importer::lattice_axes(const LatticeInputs& in, LatticeAxes& out) {
   auto at = [](const Tensor& t, int k) { return t.v[t.is_scalar() ? 0 : k]; };
-  std::vector<GridAxis> axes;
-  std::vector<ExprPtr> origin, extent, spacing;
-  bool keep_dist = true, keep_size = true;
+  const SourceRange r = in.size->value.whole();
   for (int k = 0; k < dim_; ++k) {
     auto a = original_grid_axis(at(in.s, k), at(in.d, k), at(in.o, k));
     if (!a) {
-      diags_.error(in.size->value.whole(),
-                   "the grid has no nodes along axis " + std::to_string(k) +
-                       " (<gsize> must be positive and at least <gip_dist>" +
-                       (in.off ? std::string(" plus twice <goffset>)") : std::string(")")));
-      return;
+      diags_.error(r, "the grid has no nodes along axis " + std::to_string(k) +
+                          " (<gsize> must be positive and at least <gip_dist>" +
+                          (in.off ? std::string(" plus twice <goffset>)") : std::string(")")));
+      return false;
     }
-    axes.push_back(*a);
+    out.axes.push_back(*a);
     const bool kd = same_step(a->step, at(in.d, k));
     const double step = kd ? at(in.d, k) : a->step;
     auto spacing_expr = [&]() -> ExprPtr {
       return kd ? component(*in.dist, *parsed(*in.dist), k, true)
                 : make_number(step, shortest(step), in.dist->value.whole());
     };
-    keep_dist = keep_dist && kd;
+    out.keep_dist = out.keep_dist && kd;
     // Our lattice has floor(size/spacing) nodes: keep <gsize> when that count matches.
     const auto n = static_cast<double>(a->nodes);
     ExprPtr ext;
     if (std::floor(at(in.s, k) / step) == n) {
       ext = component(*in.size, *parsed(*in.size), k, false);
     } else {
-      keep_size = false;
+      out.keep_size = false;
       double f = std::floor(n * step / step) == n ? n : n + 0.5;
       ext = ast::make_expr(
           ast::Binary{ast::BinaryOp::mul, make_number(f, shortest(f), r), spacing_expr()}, r);
     }
-    origin.push_back(component(*in.pos, *parsed(*in.pos), k, false));
-    spacing.push_back(spacing_expr());
-    extent.push_back(std::move(ext));
-    if (!origin.back() || !spacing.back() || !extent.back()) return;
+    out.origin.push_back(component(*in.pos, *parsed(*in.pos), k, false));
+    out.spacing.push_back(spacing_expr());
+    out.extent.push_back(std::move(ext));
+    if (!out.origin.back() || !out.spacing.back() || !out.extent.back()) return false;
   }
+  return true;
+}
+
+void Importer::convert_lattice(const Section& g, std::size_t index, int gid) {
+  LatticeInputs in;
+  LatticeAxes ax;
+  if (!lattice_inputs(g, in) || !lattice_axes(in, ax)) return;
+  const SourceRange r = g.range;
   const OExpr& pe = *parsed(*in.pos);
   const OExpr& se = *parsed(*in.size);
   const OExpr& de = *parsed(*in.dist);
-  bool one_spacing = keep_dist && (in.d.is_scalar() || std::all_of(de.args.begin(), de.args.end(),
-                                                                   [&](const OExpr& x) {
-                                                                     return plain(x.source) ==
-                                                                            plain(de.args[0].source);
-                                                                   }));
+  auto same_text = [&](const OExpr& x) { return plain(x.source) == plain(de.args[0].source); };
+  bool one_spacing =
+      ax.keep_dist && (in.d.is_scalar() || std::all_of(de.args.begin(), de.args.end(), same_text));
   ast::ParticlesDecl p;
   p.name = ast::Ident{sanitize("grid" + std::to_string(index + 1), taken_).name, r};
   taken_.insert(p.name.name);
   p.source = ast::SetSource::lattice;
-  ExprPtr o = pe.kind == OExpr::Kind::tensor ? vector_of(std::move(origin), r) : whole(*in.pos);
-  ExprPtr sz = se.kind != OExpr::Kind::tensor && keep_size ? whole(*in.size)
-                                                           : vector_of(std::move(extent), r);
-  ExprPtr sp = one_spacing ? std::move(spacing.front()) : vector_of(std::move(spacing), r);
+  ExprPtr o =
+      pe.kind == OExpr::Kind::tensor ? vector_of(std::move(ax.origin), r) : whole_value(*in.pos);
+  ExprPtr sz = se.kind != OExpr::Kind::tensor && ax.keep_size ? whole_value(*in.size)
+                                                              : vector_of(std::move(ax.extent), r);
+  ExprPtr sp = one_spacing ? std::move(ax.spacing.front()) : vector_of(std::move(ax.spacing), r);
   if (!o || !sz || !sp) return;
   p.args.push_back({ast::Ident{"origin", in.pos->tag_range}, std::move(o)});
   p.args.push_back({ast::Ident{"size", in.size->tag_range}, std::move(sz)});
   p.args.push_back({ast::Ident{"spacing", in.dist->tag_range}, std::move(sp)});
   p.gid = make_number(gid, std::to_string(gid), find_leaf(g, "gid")->value.whole());
-  report_lattice(in, axes, index, gid);
+  report_lattice(in, ax.axes, index, gid);
   std::vector<std::string> comments = g.comments;
-  for (const Leaf& l : g.leaves) comments.insert(comments.end(), l.comments.begin(), l.comments.end());
+  for (const Leaf& l : g.leaves)
+    comments.insert(comments.end(), l.comments.begin(), l.comments.end());
   particles_.push_back({std::move(p), r, std::move(comments)});
 }
 
@@ -152,8 +156,10 @@ void Importer::report_lattice(const LatticeInputs& in, const std::vector<GridAxi
                            "from gpos + d/2 (the offset does not shift them): " +
                            nodes + " nodes; imported as the lattice with exactly these nodes");
   else if (adjusted)
-    note(in.dist->line, grid + ": <gip_dist> adjusted so that whole cells fill <gsize> (as the "
-                               "original does): " + nodes + " nodes");
+    note(in.dist->line, grid +
+                            ": <gip_dist> adjusted so that whole cells fill <gsize> (as the "
+                            "original does): " +
+                            nodes + " nodes");
 }
 
 }  // namespace naut::xml

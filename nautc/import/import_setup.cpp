@@ -1,4 +1,5 @@
 // The domain, the particle sets and the parameter space (the Importer's second half).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -86,6 +87,13 @@ bool Importer::find_dimension() {
                                         std::to_string(min->rows));
     return false;
   }
+  if (min->rows == 1) {
+    diags_.error(lo->value.whole(),
+                 "a 1-dimensional case: the importer translates 2- and 3-dimensional cases only "
+                 "(in the original a 1-D position is a 1×1 tensor, indistinguishable from a "
+                 "scalar)");
+    return false;
+  }
   dim_ = min->rows;
   return true;
 }
@@ -118,76 +126,83 @@ ExprPtr Importer::physical_bound(const Leaf& bound, const Tensor& cells, int axi
   if (auto* lit = std::get_if<ast::NumberLit>(&size->node))  // a literal cell size: the product
     return number(n * lit->value, r);
   if (n == 1 || n == -1)
-    return n == 1 ? std::move(size) : ast::make_expr(ast::Unary{ast::UnaryOp::neg, std::move(size)}, r);
+    return n == 1 ? std::move(size)
+                  : ast::make_expr(ast::Unary{ast::UnaryOp::neg, std::move(size)}, r);
   return times(number(n, r), std::move(size), r);
 }
 
 void Importer::convert_domain() {
-  set_scope(SymKind::constant, static_cast<int>(symbols_.size()), "<particle_system>");
-  ctx_.visible = 1 << 30;
+  set_scope(SymKind::constant, 1 << 30, "<particle_system>");
   const Leaf& lo = *find_leaf(xml_.domain, "minimum");
   const Leaf& hi = *find_leaf(xml_.domain, "maximum");
   const Leaf& cell = *find_leaf(xml_.domain, "cell_size");
-  const Leaf& bnd = *find_leaf(xml_.domain, "boundary");
   auto min = number_value(lo, "<minimum>"), max = number_value(hi, "<maximum>");
   auto cs = number_value(cell, "<cell_size>");
-  auto b = number_value(bnd, "<boundary>");
-  if (!min || !max || !cs || !b) return;
-  ast::DomainDecl d;
-  bool whole = true;
+  if (!min || !max || !cs) return;
   if (!(cs->is_scalar() || (cs->cols == 1 && cs->rows == dim_))) {
     diags_.error(cell.value.whole(), "<cell_size> must be a scalar or one value per dimension");
     return;
   }
   for (int k = 0; k < cs->numel(); ++k)
     if (!(cs->v[k] > 0)) diags_.error(cell.value.whole(), "<cell_size> must be positive");
+  bool whole = true;
   std::vector<ExprPtr> lo_v, hi_v;
   for (int k = 0; k < dim_; ++k) {
     whole = whole && min->v[k] == std::floor(min->v[k]) && max->v[k] == std::floor(max->v[k]);
     if (!(max->v[k] > min->v[k]))
-      diags_.error(hi.value.whole(), "<maximum> must exceed <minimum> along axis " +
-                                         std::to_string(k));
+      diags_.error(hi.value.whole(),
+                   "<maximum> must exceed <minimum> along axis " + std::to_string(k));
     lo_v.push_back(physical_bound(lo, *min, k));
     hi_v.push_back(physical_bound(hi, *max, k));
     if (!lo_v.back() || !hi_v.back()) return;
   }
-  auto cell_expr = convert(*parsed(cell), ctx_);
-  if (!cell_expr) return;
-  d.entries.push_back({ast::Ident{"cell", cell.tag_range},
-                       as_value(std::move(*cell_expr), ctx_, cell.value.whole())});
+  ExprPtr cell_expr = whole_value(cell);
+  ExprPtr boundary = convert_boundary(*find_leaf(xml_.domain, "boundary"));
+  if (!cell_expr || !boundary) return;
+  ast::DomainDecl d;
+  d.entries.push_back({ast::Ident{"cell", cell.tag_range}, std::move(cell_expr)});
   d.entries.push_back({ast::Ident{"min", lo.tag_range}, vector_of(std::move(lo_v), lo.tag_range)});
   d.entries.push_back({ast::Ident{"max", hi.tag_range}, vector_of(std::move(hi_v), hi.tag_range)});
+  d.entries.push_back(
+      {ast::Ident{"boundary", find_leaf(xml_.domain, "boundary")->tag_range}, std::move(boundary)});
   note(lo.line, std::string("<minimum>/<maximum> count cells of <cell_size>; converted to physical "
                             "coordinates (min = minimum·cell_size, max = maximum·cell_size)") +
                     (whole ? "" : "; some are not whole numbers of cells (the original warned)"));
-  const char* names[] = {"periodic", "symmetric", "cutoff"};
+  std::vector<std::string> comments;
+  for (const Leaf& l : xml_.domain.leaves)
+    comments.insert(comments.end(), l.comments.begin(), l.comments.end());
+  setup_.push_back({std::move(d), xml_.domain.range, std::move(comments)});
+}
+
+ExprPtr Importer::convert_boundary(const Leaf& bnd) {
+  auto b = number_value(bnd, "<boundary>");
+  if (!b) return nullptr;
   if (!(b->is_scalar() || (b->cols == 1 && b->rows == dim_))) {
     diags_.error(bnd.value.whole(), "<boundary> needs one value per dimension");
-    return;
+    return nullptr;
   }
+  const char* names[] = {"periodic", "symmetric", "cutoff"};
   std::vector<ExprPtr> kinds;
   bool all_same = true, non_periodic = false;
   for (int k = 0; k < dim_; ++k) {
     double v = b->v[b->is_scalar() ? 0 : k];
     if (v != 0 && v != 1 && v != 2) {
-      diags_.error(bnd.value.whole(), "<boundary> values are periodic (0), symmetric (1) or "
-                                      "cutoff (2), not " + shortest(v));
-      return;
+      diags_.error(bnd.value.whole(),
+                   "<boundary> values are periodic (0), symmetric (1) or "
+                   "cutoff (2), not " +
+                       shortest(v));
+      return nullptr;
     }
     all_same = all_same && v == b->v[0];
     non_periodic = non_periodic || v != 0;
     kinds.push_back(make_name(names[static_cast<int>(v)], bnd.value.whole()));
   }
-  ExprPtr bv = all_same ? std::move(kinds.front()) : vector_of(std::move(kinds), bnd.tag_range);
-  d.entries.push_back({ast::Ident{"boundary", bnd.tag_range}, std::move(bv)});
   if (non_periodic && writes_r_)
-    note(bnd.line, "the original (X) wrapped particles leaving the box periodically through every "
-                   "boundary; .ntl reflects them at symmetric boundaries and removes them at "
-                   "cut-off ones");
-  std::vector<std::string> comments;
-  for (const Leaf& l : xml_.domain.leaves)
-    comments.insert(comments.end(), l.comments.begin(), l.comments.end());
-  setup_.push_back({std::move(d), xml_.domain.range, std::move(comments)});
+    note(bnd.line,
+         "the original (X) wrapped particles leaving the box periodically through every "
+         "boundary; .ntl reflects them at symmetric boundaries and removes them at "
+         "cut-off ones");
+  return all_same ? std::move(kinds.front()) : vector_of(std::move(kinds), bnd.tag_range);
 }
 
 // ------------------------------------------------------------------ particle sets
@@ -202,19 +217,30 @@ void Importer::convert_grids() {
       diags_.error(find_leaf(g, "gid")->value.whole(), "<gid> must not be negative");
       continue;
     }
-    if (const Leaf* f = find_leaf(g, "file")) convert_point_file(g, *gid, *f);
-    else convert_lattice(g, k, *gid);
+    if (const Leaf* f = find_leaf(g, "file"))
+      convert_point_file(g, *gid, *f);
+    else
+      convert_lattice(g, k, *gid);
   }
+}
+
+bool Importer::check_path(const Leaf& file, const std::string& path) {
+  bool control = std::any_of(path.begin(), path.end(), [](char c) {
+    return static_cast<unsigned char>(c) < 0x20 || c == 0x7F;
+  });
+  if (control) diags_.error(file.value.whole(), "the file name contains a control character");
+  return !control;
 }
 
 bool Importer::check_point_file(const Leaf& file, const std::string& path) {
   namespace fs = std::filesystem;
+  if (!check_path(file, path)) return false;
   fs::path full = fs::path(src_.path).parent_path() / path;
   std::ifstream in(full);
   std::error_code ec;
   if (path.empty() || !in || fs::is_directory(full, ec)) {
-    diags_.error(file.value.whole(), "cannot read the point file `" + path + "` (looked for `" +
-                                         full.string() + "`)");
+    diags_.error(file.value.whole(),
+                 "cannot read the point file `" + path + "` (looked for `" + full.string() + "`)");
     return false;
   }
   std::string line;
@@ -231,10 +257,9 @@ bool Importer::check_point_file(const Leaf& file, const std::string& path) {
       ++values;
     }
     if (values < dim_) {
-      diags_.error(file.value.whole(), "point file `" + path + "`, line " +
-                                           std::to_string(number) + ": expected at least " +
-                                           std::to_string(dim_) + " numbers, found " +
-                                           std::to_string(values));
+      diags_.error(file.value.whole(), "point file `" + path + "`, line " + std::to_string(number) +
+                                           ": expected at least " + std::to_string(dim_) +
+                                           " numbers, found " + std::to_string(values));
       return false;
     }
     ++points;
@@ -248,8 +273,9 @@ void Importer::convert_point_file(const Section& g, int gid, const Leaf& file) {
   if (!check_point_file(file, path)) return;
   for (const char* tag : {"gpos", "gsize", "goffset", "gip_dist"})
     if (find_leaf(g, tag)) {
-      note(g.line, "<grid> with <file>: <gpos>/<gsize>/<goffset>/<gip_dist> ignored (as in the "
-                   "original)");
+      note(g.line,
+           "<grid> with <file>: <gpos>/<gsize>/<goffset>/<gip_dist> ignored (as in the "
+           "original)");
       break;
     }
   ast::ParticlesDecl p;
@@ -261,7 +287,8 @@ void Importer::convert_point_file(const Section& g, int gid, const Leaf& file) {
   p.path_range = file.value.whole();
   p.gid = make_number(gid, std::to_string(gid), find_leaf(g, "gid")->value.whole());
   std::vector<std::string> comments = g.comments;
-  for (const Leaf& l : g.leaves) comments.insert(comments.end(), l.comments.begin(), l.comments.end());
+  for (const Leaf& l : g.leaves)
+    comments.insert(comments.end(), l.comments.begin(), l.comments.end());
   particles_.push_back({std::move(p), g.range, std::move(comments)});
 }
 
@@ -272,6 +299,7 @@ void Importer::hot_start() {
     return;
   }
   std::string path = trimmed(file->value.text);
+  if (!check_path(*file, path)) return;
   namespace fs = std::filesystem;
   fs::path full = fs::path(src_.path).parent_path() / path;
   if (path.empty() || !std::ifstream(full)) {
@@ -287,7 +315,8 @@ void Importer::hot_start() {
   p.path_range = file->value.whole();
   note(file->line, "<initial_condition>: hot start from `" + path +
                        "`: the original rebuilt the whole case from that file and ignored "
-                       "<case>; imported as `particles " + p.name.name + " = snapshot(\"" + path +
+                       "<case>; imported as `particles " +
+                       p.name.name + " = snapshot(\"" + path +
                        "\")` with the declarations and equations of <case>" +
                        (xml_.grids.empty() ? "" : " (its <grid>s ignored)") +
                        "; the snapshot must be an output of a .ntl case");
@@ -302,7 +331,8 @@ void Importer::convert_parameters() {
   const Leaf& end = *find_leaf(ps, "simulated_time");
   const Leaf& every = *find_leaf(ps, "print_interval");
   std::vector<std::string> comments;
-  for (const Leaf& l : ps.leaves) comments.insert(comments.end(), l.comments.begin(), l.comments.end());
+  for (const Leaf& l : ps.leaves)
+    comments.insert(comments.end(), l.comments.begin(), l.comments.end());
   if (auto c = parsed(end) ? convert(*parsed(end), ctx_) : std::nullopt) {
     ast::RunDecl run{ast::RunKind::until_time, as_value(std::move(*c), ctx_, end.value.whole())};
     if (run.value) tail_.push_back({std::move(run), end.tag_range, comments});

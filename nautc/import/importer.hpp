@@ -58,6 +58,7 @@ class Importer {
   std::optional<Tensor> number_value(const Leaf& leaf, const std::string& what);
   bool find_dimension();
   void convert_domain();
+  ast::ExprPtr convert_boundary(const Leaf& boundary);
   ast::ExprPtr physical_bound(const Leaf& bound, const Tensor& cells, int axis);
   ast::ExprPtr component(const Leaf& leaf, const OExpr& e, int axis, bool broadcast);
   void convert_grids();
@@ -66,12 +67,19 @@ class Importer {
     const Leaf *pos = nullptr, *size = nullptr, *dist = nullptr, *off = nullptr;
     Tensor p, s, d, o;
   };
+  struct LatticeAxes {
+    std::vector<GridAxis> axes;
+    std::vector<ast::ExprPtr> origin, extent, spacing;
+    bool keep_dist = true, keep_size = true;  ///< <gip_dist>, <gsize> kept as written
+  };
   bool lattice_inputs(const Section& g, LatticeInputs& in);
-  ast::ExprPtr whole(const Leaf& leaf);
+  bool lattice_axes(const LatticeInputs& in, LatticeAxes& out);
+  ast::ExprPtr whole_value(const Leaf& leaf);
   void convert_lattice(const Section& g, std::size_t index, int gid);
-  void report_lattice(const LatticeInputs& in, const std::vector<GridAxis>& axes,
-                      std::size_t index, int gid);
+  void report_lattice(const LatticeInputs& in, const std::vector<GridAxis>& axes, std::size_t index,
+                      int gid);
   void convert_point_file(const Section& g, int gid, const Leaf& file);
+  bool check_path(const Leaf& file, const std::string& path);
   bool check_point_file(const Leaf& file, const std::string& path);
   void hot_start();
   void convert_parameters();

@@ -36,10 +36,14 @@ ExprPtr make_name(std::string name, const SourceRange& r) {
 
 std::optional<Shape> ntl_shape(OShape s) {
   switch (s) {
-    case OShape::scalar: return Shape::scalar;
-    case OShape::vector: return Shape::vector;
-    case OShape::matrix: return Shape::matrix;
-    default: return std::nullopt;
+    case OShape::scalar:
+      return Shape::scalar;
+    case OShape::vector:
+      return Shape::vector;
+    case OShape::matrix:
+      return Shape::matrix;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -50,9 +54,10 @@ namespace detail {
 std::optional<Converted> Converter::name(const OExpr& e) {
   if (const Symbol* s = ctx_.find(e.text)) {
     if (s->order >= ctx_.visible)
-      return error(e.range, "`" + e.text + "` is used before it is declared (the original reads "
-                                           "<constants>, <variables>, <particle_system>, "
-                                           "<fields> in this order)");
+      return error(e.range, "`" + e.text +
+                                "` is used before it is declared (the original reads "
+                                "<constants>, <variables>, <particle_system>, "
+                                "<fields> in this order)");
     if (s->kind == SymKind::field && !ctx_.particles)
       return error(e.range, "the field `" + e.text + "` is not available in " + ctx_.section);
     return value(make_name(s->name, e.range), s->shape);
@@ -109,12 +114,17 @@ std::optional<Converted> Converter::binary(const OExpr& e) {
   if (!a || !b) return std::nullopt;
   switch (e.op) {
     case '+':
-    case '-': return add(e, std::move(*a), std::move(*b));
-    case '*': return multiply(e, std::move(*a), std::move(*b));
-    case '/': return divide(e, std::move(*a), std::move(*b));
+    case '-':
+      return add(e, std::move(*a), std::move(*b));
+    case '*':
+      return multiply(e, std::move(*a), std::move(*b));
+    case '/':
+      return divide(e, std::move(*a), std::move(*b));
     case ':':
-    case '%': return elementwise(e, std::move(*a), std::move(*b));
-    default: return power(e, std::move(*a), std::move(*b));
+    case '%':
+      return elementwise(e, std::move(*a), std::move(*b));
+    default:
+      return power(e, std::move(*a), std::move(*b));
   }
 }
 
@@ -157,12 +167,16 @@ std::optional<Converted> Converter::multiply(const OExpr& e, Converted a, Conver
   if ((sa == OShape::vector && sb == OShape::vector) ||
       (sa == OShape::vector && sb == OShape::matrix))
     return error(r, std::string("`*` is a matrix product: ") + shape_word(sa) + " times " +
-                        shape_word(sb) + " does not fit (use `:` for the element-wise product, "
-                                         "or transpose(a)*b for the dot product)");
+                        shape_word(sb) +
+                        " does not fit (use `:` for the element-wise product, "
+                        "or transpose(a)*b for the dot product)");
   OShape s = OShape::unknown;
-  if (sa == OShape::scalar) s = sb;
-  else if (sb == OShape::scalar) s = sa;
-  else if (sa == OShape::matrix && sb != OShape::unknown) s = sb;
+  if (sa == OShape::scalar)
+    s = sb;
+  else if (sb == OShape::scalar)
+    s = sa;
+  else if (sa == OShape::matrix && sb != OShape::unknown)
+    s = sb;
   return value(make_binary(BinaryOp::mul, std::move(a.expr), std::move(b.expr), r), s);
 }
 
@@ -183,9 +197,9 @@ std::optional<Converted> Converter::elementwise(const OExpr& e, Converted a, Con
     return error(r, std::string("`") + e.op + "` of a transposed vector has no .ntl equivalent");
   if (b.shape == OShape::scalar || (mul && a.shape == OShape::scalar)) {
     OShape s = b.shape == OShape::scalar ? a.shape : b.shape;
-    return value(make_binary(mul ? BinaryOp::mul : BinaryOp::div, std::move(a.expr),
-                             std::move(b.expr), r),
-                 s);
+    return value(
+        make_binary(mul ? BinaryOp::mul : BinaryOp::div, std::move(a.expr), std::move(b.expr), r),
+        s);
   }
   if (a.shape != OShape::unknown && b.shape != OShape::unknown && a.shape != b.shape)
     return error(r, std::string("`") + e.op + "` needs operands of the same shape, not " +
@@ -220,8 +234,9 @@ std::optional<Converted> Converter::power(const OExpr& e, Converted a, Converted
 std::optional<Converted> Converter::tensor(const OExpr& e) {
   const int d = ctx_.dim;
   if (e.rows == 1)
-    return error(e.range, "a row vector (`a;b;c`) has no .ntl equivalent: write the column "
-                          "vector `a|b|c`");
+    return error(e.range,
+                 "a row vector (`a;b;c`) has no .ntl equivalent: write the column "
+                 "vector `a|b|c`");
   bool is_vector = e.cols == 1 && e.rows == d;
   bool is_matrix = e.rows == d && e.cols == d;
   if (!is_vector && !is_matrix)
@@ -239,12 +254,14 @@ std::optional<Converted> Converter::tensor(const OExpr& e) {
       ExprPtr x = plain(c, &s);
       if (!x) return std::nullopt;
       if (s != OShape::scalar && s != OShape::unknown)
-        return error(c.range, std::string("a tensor component must be a scalar, not ") +
-                                  shape_word(s));
+        return error(c.range,
+                     std::string("a tensor component must be a scalar, not ") + shape_word(s));
       cols.push_back(std::move(x));
     }
-    if (is_vector) rows.push_back(std::move(cols.front()));
-    else rows.push_back(ast::make_expr(ast::VectorLit{std::move(cols)}, e.range));
+    if (is_vector)
+      rows.push_back(std::move(cols.front()));
+    else
+      rows.push_back(ast::make_expr(ast::VectorLit{std::move(cols)}, e.range));
   }
   return value(ast::make_expr(ast::VectorLit{std::move(rows)}, e.range),
                is_vector ? OShape::vector : OShape::matrix);
@@ -275,16 +292,17 @@ std::optional<Converted> convert(const OExpr& e, ConvertContext& ctx) {
 
 ExprPtr as_value(Converted c, ConvertContext& ctx, const SourceRange& range) {
   if (c.shape == OShape::row) {
-    ctx.diags->error(range, "a transposed vector has no .ntl equivalent here (only "
-                            "transpose(a)*b, a*transpose(b) and transpose(transpose(a)) do)");
+    ctx.diags->error(range,
+                     "a transposed vector has no .ntl equivalent here (only "
+                     "transpose(a)*b, a*transpose(b) and transpose(transpose(a)) do)");
     return nullptr;
   }
   if (!c.boolean) return std::move(c.expr);
   if (auto* b = std::get_if<ast::BoolLit>(&c.expr->node))
     return make_number(b->value ? 1 : 0, b->value ? "1" : "0", c.expr->range);
   SourceRange r = c.expr->range;
-  return make_call("if", r,
-                   list(std::move(c.expr), make_number(1, "1", r), make_number(0, "0", r)), r);
+  return make_call("if", r, list(std::move(c.expr), make_number(1, "1", r), make_number(0, "0", r)),
+                   r);
 }
 
 ExprPtr as_condition(Converted c) {

@@ -43,12 +43,12 @@ struct ConvertContext {
   Diagnostics* diags = nullptr;
   ImportReport* report = nullptr;
   const std::vector<Symbol>* symbols = nullptr;
-  int visible = 1 << 30;          ///< symbols with order >= visible are not declared yet
-  bool particles = true;          ///< r, id, gid and fields are available
-  std::string section;            ///< for messages: "<constants>", …
+  int visible = 1 << 30;  ///< symbols with order >= visible are not declared yet
+  bool particles = true;  ///< r, id, gid and fields are available
+  std::string section;    ///< for messages: "<constants>", …
   EvalEnv env;
-  std::vector<std::string> modules;     ///< lib/ modules used, in order of first use
-  std::set<std::string> notes_given;    ///< report notes already given (once each)
+  std::vector<std::string> modules;   ///< lib/ modules used, in order of first use
+  std::set<std::string> notes_given;  ///< report notes already given (once each)
 
   const Symbol* find(const std::string& xml_name) const;
   void note_once(const std::string& key, std::uint32_t line, const std::string& text);
@@ -58,7 +58,7 @@ struct Converted {
   ast::ExprPtr expr;  ///< null for a row (see row_of)
   OShape shape = OShape::unknown;
   bool boolean = false;
-  ast::ExprPtr row_of;  ///< row: the column vector whose transpose this is
+  ast::ExprPtr row_of;   ///< row: the column vector whose transpose this is
   bool row_neg = false;  ///< row: negated
 };
 

@@ -8,7 +8,9 @@ namespace naut::xml::detail {
 
 namespace {
 
-std::string arguments(int n) { return std::to_string(n) + (n == 1 ? " argument" : " arguments"); }
+std::string arguments(int n) {
+  return std::to_string(n) + (n == 1 ? " argument" : " arguments");
+}
 
 bool uses_rand(const OExpr& e) {
   if (e.kind == OExpr::Kind::call && function_key(e.text) == "rand") return true;
@@ -19,24 +21,30 @@ bool uses_rand(const OExpr& e) {
 OShape interaction_shape(const FnInfo& f, const std::vector<OShape>& args, int dim) {
   OShape a = f.shape_arg < static_cast<int>(args.size()) ? args[f.shape_arg] : OShape::unknown;
   switch (f.result) {
-    case ResultRule::like_arg: return a;
+    case ResultRule::like_arg:
+      return a;
     case ResultRule::gradient:
-      return a == OShape::scalar ? OShape::vector
+      return a == OShape::scalar   ? OShape::vector
              : a == OShape::vector ? OShape::matrix
                                    : OShape::unknown;
     case ResultRule::divergence:
-      return a == OShape::vector ? OShape::scalar
+      return a == OShape::vector   ? OShape::scalar
              : a == OShape::matrix ? OShape::vector
                                    : OShape::unknown;
     case ResultRule::square:
-      return a == OShape::scalar ? OShape::scalar
+      return a == OShape::scalar   ? OShape::scalar
              : a == OShape::vector ? OShape::matrix
                                    : OShape::unknown;
-    case ResultRule::vector: return OShape::vector;
-    case ResultRule::matrix: return OShape::matrix;
-    case ResultRule::scalar: return OShape::scalar;
-    case ResultRule::torque: return dim == 3 ? OShape::vector : OShape::scalar;
-    default: return OShape::unknown;
+    case ResultRule::vector:
+      return OShape::vector;
+    case ResultRule::matrix:
+      return OShape::matrix;
+    case ResultRule::scalar:
+      return OShape::scalar;
+    case ResultRule::torque:
+      return dim == 3 ? OShape::vector : OShape::scalar;
+    default:
+      return OShape::unknown;
   }
 }
 
@@ -46,7 +54,8 @@ std::optional<Converted> Converter::call(const OExpr& e) {
   std::string key = function_key(e.text);
   const FnInfo* f = find_function(key);
   if (!f) return error(e.name_range, "unknown function `" + e.text + "`");
-  if (f->kind == FnKind::none) return error(e.name_range, "`" + e.text + "` " + std::string(f->note));
+  if (f->kind == FnKind::none)
+    return error(e.name_range, "`" + e.text + "` " + std::string(f->note));
   int n = static_cast<int>(e.args.size());
   if (n < f->min_args || n > f->max_args) {
     std::string what = key == "if" ? " (condition, then, else)" : "";
@@ -56,13 +65,20 @@ std::optional<Converted> Converter::call(const OExpr& e) {
   if (!f->note.empty() && f->kind != FnKind::interaction)
     ctx_.note_once(std::string(f->note), e.range.line, std::string(f->note));
   switch (f->kind) {
-    case FnKind::same: return same(e, *f);
-    case FnKind::special: return special(e, *f);
-    case FnKind::compare: return compare(e, *f);
-    case FnKind::logic: return logic(e, *f);
-    case FnKind::reduction: return reduction(e, *f);
-    case FnKind::interaction: return interaction(e, *f);
-    default: break;
+    case FnKind::same:
+      return same(e, *f);
+    case FnKind::special:
+      return special(e, *f);
+    case FnKind::compare:
+      return compare(e, *f);
+    case FnKind::logic:
+      return logic(e, *f);
+    case FnKind::reduction:
+      return reduction(e, *f);
+    case FnKind::interaction:
+      return interaction(e, *f);
+    default:
+      break;
   }
   // integrators: euler(x, x_dot, dt), …: the shape of x
   std::vector<ExprPtr> args;
@@ -124,9 +140,9 @@ std::optional<Converted> Converter::special(const OExpr& e, const FnInfo& f) {
   if (!x) return std::nullopt;
   if (t == "norm") {
     if (s == OShape::matrix) return error(r, "`magnitude` of a matrix has no .ntl equivalent");
-    return value(make_call(s == OShape::scalar ? "abs" : "norm", e.name_range, list(std::move(x)),
-                           r),
-                 OShape::scalar);
+    return value(
+        make_call(s == OShape::scalar ? "abs" : "norm", e.name_range, list(std::move(x)), r),
+        OShape::scalar);
   }
   if (s != OShape::scalar && s != OShape::unknown)
     return error(r, "`" + e.text + "` of " + shape_word(s) + " has no .ntl equivalent");
@@ -163,9 +179,8 @@ std::optional<Converted> Converter::if_call(const OExpr& e) {
     return error(e.range, std::string("the branches of `if` have different shapes: ") +
                               shape_word(sa) + " and " + shape_word(sb));
   OShape s = sa != OShape::unknown ? sa : sb;
-  return value(make_call("if", e.name_range, list(as_condition(std::move(*c)), std::move(a),
-                                                  std::move(b)),
-                         e.range),
+  return value(make_call("if", e.name_range,
+                         list(as_condition(std::move(*c)), std::move(a), std::move(b)), e.range),
                s);
 }
 
@@ -194,7 +209,8 @@ std::optional<Converted> Converter::elem(const OExpr& e) {
     case OShape::matrix:
       if (row < 0 || col < 0 || row >= ctx_.dim || col >= ctx_.dim) return out_of_range();
       break;
-    default: break;
+    default:
+      break;
   }
   return value(make_call("elem", e.name_range,
                          list(std::move(base->expr), make_number(row, std::to_string(row), r),
@@ -207,10 +223,14 @@ std::optional<Converted> Converter::transpose(const OExpr& e) {
   auto a = operand(e.args[0]);
   if (!a) return std::nullopt;
   switch (a->shape) {
-    case OShape::scalar: return a;
-    case OShape::vector: return row(std::move(a->expr), false);
-    case OShape::row: return value(row_vector(*a, e.range), OShape::vector);
-    default: break;
+    case OShape::scalar:
+      return a;
+    case OShape::vector:
+      return row(std::move(a->expr), false);
+    case OShape::row:
+      return value(row_vector(*a, e.range), OShape::vector);
+    default:
+      break;
   }
   return value(make_call("transpose", e.name_range, list(std::move(a->expr)), e.range), a->shape);
 }
@@ -227,7 +247,9 @@ std::optional<Converted> Converter::logic(const OExpr& e, const FnInfo& f) {
   const SourceRange& r = e.range;
   if (f.target == "not")
     return value(make_unary(UnaryOp::not_, std::move(args[0]), r), OShape::scalar, true);
-  BinaryOp op = f.target == "and" ? BinaryOp::and_ : f.target == "or" ? BinaryOp::or_ : BinaryOp::ne;
+  BinaryOp op = f.target == "and"  ? BinaryOp::and_
+                : f.target == "or" ? BinaryOp::or_
+                                   : BinaryOp::ne;
   return value(make_binary(op, std::move(args[0]), std::move(args[1]), r), OShape::scalar, true);
 }
 
@@ -274,10 +296,10 @@ ExprPtr Converter::kernel_arg(const OExpr& e, const FnInfo& f) {
     double x = v.value->v[0];
     if (x >= 0 && x < static_cast<double>(kernels.size()) && x == std::floor(x)) {
       std::string name(kernels[static_cast<std::size_t>(x)]);
-      ctx_.report->entries.push_back(
-          {e.range.line, "kernel argument `" + e.source + "` (the original's kernel index " +
-                             std::to_string(static_cast<int>(x)) + ") written as its name `" +
-                             name + "`"});
+      ctx_.report->entries.push_back({e.range.line, "kernel argument `" + e.source +
+                                                        "` (the original's kernel index " +
+                                                        std::to_string(static_cast<int>(x)) +
+                                                        ") written as its name `" + name + "`"});
       OExpr named = e;
       named.kind = OExpr::Kind::name;
       named.text = name;
@@ -312,13 +334,13 @@ std::optional<Converted> Converter::interaction(const OExpr& e, const FnInfo& f)
   std::string_view target = f.target;
   if (ctx_.dim == 2 && !f.target_2d.empty()) target = f.target_2d;
   OShape a = f.shape_arg < static_cast<int>(shapes.size()) ? shapes[f.shape_arg] : OShape::unknown;
-  bool other = (f.result == ResultRule::divergence && a == OShape::matrix) ||
-               ((f.result == ResultRule::gradient || f.result == ResultRule::square) &&
-                a == OShape::vector);
+  bool other =
+      (f.result == ResultRule::divergence && a == OShape::matrix) ||
+      ((f.result == ResultRule::gradient || f.result == ResultRule::square) && a == OShape::vector);
   if (other && !f.variant.empty()) target = f.variant;
-  return value(make_call(module + "." + std::string(target), e.name_range, std::move(args),
-                         e.range),
-               interaction_shape(f, shapes, ctx_.dim));
+  return value(
+      make_call(module + "." + std::string(target), e.name_range, std::move(args), e.range),
+      interaction_shape(f, shapes, ctx_.dim));
 }
 
 }  // namespace naut::xml::detail

@@ -10,15 +10,17 @@ using ast::BinaryOp;
 using ast::ExprPtr;
 using ast::UnaryOp;
 
-inline ExprPtr make_bool(bool v, const SourceRange& r) { return ast::make_expr(ast::BoolLit{v}, r); }
+inline ExprPtr make_bool(bool v, const SourceRange& r) {
+  return ast::make_expr(ast::BoolLit{v}, r);
+}
 inline ExprPtr make_unary(UnaryOp op, ExprPtr e, const SourceRange& r) {
   return ast::make_expr(ast::Unary{op, std::move(e)}, r);
 }
 inline ExprPtr make_binary(BinaryOp op, ExprPtr a, ExprPtr b, const SourceRange& r) {
   return ast::make_expr(ast::Binary{op, std::move(a), std::move(b)}, r);
 }
-inline ExprPtr make_call(std::string callee, const SourceRange& callee_range, std::vector<ExprPtr> args,
-                  const SourceRange& r) {
+inline ExprPtr make_call(std::string callee, const SourceRange& callee_range,
+                         std::vector<ExprPtr> args, const SourceRange& r) {
   ast::Call c;
   c.callee = std::move(callee);
   c.callee_range = callee_range;
@@ -41,11 +43,16 @@ inline std::vector<ExprPtr> list(ExprPtr a, ExprPtr b = nullptr, ExprPtr c = nul
 
 inline const char* shape_word(OShape s) {
   switch (s) {
-    case OShape::scalar: return "a scalar";
-    case OShape::vector: return "a vector";
-    case OShape::matrix: return "a matrix";
-    case OShape::row: return "a transposed vector";
-    default: return "a value";
+    case OShape::scalar:
+      return "a scalar";
+    case OShape::vector:
+      return "a vector";
+    case OShape::matrix:
+      return "a matrix";
+    case OShape::row:
+      return "a transposed vector";
+    default:
+      return "a value";
   }
 }
 
@@ -76,11 +83,16 @@ class Converter {
     switch (e.kind) {
       case OExpr::Kind::number:
         return value(make_number(e.number, e.text, e.range), OShape::scalar);
-      case OExpr::Kind::name: return name(e);
-      case OExpr::Kind::negate: return negate(e);
-      case OExpr::Kind::binary: return binary(e);
-      case OExpr::Kind::tensor: return tensor(e);
-      case OExpr::Kind::call: return call(e);
+      case OExpr::Kind::name:
+        return name(e);
+      case OExpr::Kind::negate:
+        return negate(e);
+      case OExpr::Kind::binary:
+        return binary(e);
+      case OExpr::Kind::tensor:
+        return tensor(e);
+      case OExpr::Kind::call:
+        return call(e);
     }
     return std::nullopt;
   }

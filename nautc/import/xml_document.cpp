@@ -75,12 +75,18 @@ void decode(const std::string& t, std::size_t b, std::size_t e, ValueText& v) {
       std::size_t semi = t.find(';', k);
       std::string ent = semi != std::string::npos && semi < e ? t.substr(k + 1, semi - k - 1) : "";
       std::string out;
-      if (ent == "lt") out = "<";
-      else if (ent == "gt") out = ">";
-      else if (ent == "amp") out = "&";
-      else if (ent == "quot") out = "\"";
-      else if (ent == "apos") out = "'";
-      else if (!ent.empty() && ent[0] == '#') out = "\x01";  // numeric: a placeholder
+      if (ent == "lt")
+        out = "<";
+      else if (ent == "gt")
+        out = ">";
+      else if (ent == "amp")
+        out = "&";
+      else if (ent == "quot")
+        out = "\"";
+      else if (ent == "apos")
+        out = "'";
+      else if (!ent.empty() && ent[0] == '#')
+        out = "\x01";  // numeric: a placeholder
       if (out.empty()) {
         v.text += c;
         ++k;
@@ -119,7 +125,9 @@ class Reader {
     return offset_range(src_, file_, off, off + std::strlen(n.name()));
   }
   std::uint32_t line_of(pugi::xml_node n) const { return node_range(n).line; }
-  std::string where(pugi::xml_node n) const { return std::string("<").append(n.name()).append(">"); }
+  std::string where(pugi::xml_node n) const {
+    return std::string("<").append(n.name()).append(">");
+  }
 
   void section_start(pugi::xml_node n, Section& s) {
     if (s.present) {
@@ -134,8 +142,8 @@ class Reader {
 
   void no_attributes(pugi::xml_node n) {
     for (pugi::xml_attribute a : n.attributes())
-      diags_.error(node_range(n), "unexpected attribute `" + std::string(a.name()) + "` on " +
-                                      where(n));
+      diags_.error(node_range(n),
+                   "unexpected attribute `" + std::string(a.name()) + "` on " + where(n));
   }
 
   void text_content(pugi::xml_node parent, pugi::xml_node c) {
@@ -165,6 +173,7 @@ class Reader {
               const std::vector<std::string_view>& extra_attrs);
   std::optional<Leaf> leaf(pugi::xml_node n, const std::vector<std::string_view>& extra_attrs);
   void grid(pugi::xml_node n);
+  void read_simulation(pugi::xml_node root);
 
   std::uint32_t file_;
   const SourceFile& src_;
@@ -299,6 +308,38 @@ void Reader::grid(pugi::xml_node n) {
   out_->grids.push_back(std::move(g));
 }
 
+void Reader::read_simulation(pugi::xml_node root) {
+  XmlCase& out = *out_;
+  auto fixed = [this](Section& s, std::vector<std::string_view> tags) {
+    return [this, &s, tags](pugi::xml_node n) { leaves(n, s, tags, {}); };
+  };
+  auto free_leaves = [this](Section& s, std::vector<std::string_view> extra) {
+    return [this, &s, extra](pugi::xml_node n) { leaves(n, s, {}, extra); };
+  };
+  auto particle_system = [&](pugi::xml_node n) {
+    section_start(n, out.particle_system);
+    container(n, {{"domain", fixed(out.domain, {"minimum", "maximum", "cell_size", "boundary"})},
+                  {"grid", [this](pugi::xml_node g) { grid(g); }}});
+  };
+  auto workspace = [&](pugi::xml_node n) {
+    no_attributes(n);
+    container(n, {{"constants", free_leaves(out.constants, {})},
+                  {"variables", free_leaves(out.variables, {})},
+                  {"particle_system", particle_system},
+                  {"fields", free_leaves(out.fields, {"symmetric"})}});
+  };
+  container(root, {{"initial_condition", fixed(out.initial_condition, {"file"})},
+                   {"case",
+                    [&](pugi::xml_node n) {
+                      section_start(n, out.case_);
+                      container(n, {{"workspace", workspace},
+                                    {"equations", free_leaves(out.equations, {"condition"})}});
+                    }},
+                   {"parameter_space", fixed(out.parameter_space,
+                                             {"simulated_time", "print_interval", "confirm_on_exit",
+                                              "output_format", "file_start"})}});
+}
+
 bool Reader::run(XmlCase& out) {
   out_ = &out;
   pugi::xml_document doc;
@@ -325,41 +366,13 @@ bool Reader::run(XmlCase& out) {
     root = c;
   }
   if (std::string_view(root.name()) != "simulation") {
-    diags_.error(node_range(root), "the top-level element is " + where(root) +
-                                       ", expected <simulation>");
+    diags_.error(node_range(root),
+                 "the top-level element is " + where(root) + ", expected <simulation>");
     return false;
   }
   out.root_range = node_range(root);
   no_attributes(root);
-  auto fixed = [this](Section& s, std::vector<std::string_view> tags) {
-    return [this, &s, tags](pugi::xml_node n) { leaves(n, s, tags, {}); };
-  };
-  auto free_leaves = [this](Section& s, std::vector<std::string_view> extra) {
-    return [this, &s, extra](pugi::xml_node n) { leaves(n, s, {}, extra); };
-  };
-  auto particle_system = [&](pugi::xml_node n) {
-    section_start(n, out.particle_system);
-    container(n, {{"domain", fixed(out.domain, {"minimum", "maximum", "cell_size", "boundary"})},
-                  {"grid", [this](pugi::xml_node g) { grid(g); }}});
-  };
-  auto workspace = [&](pugi::xml_node n) {
-    no_attributes(n);
-    container(n, {{"constants", free_leaves(out.constants, {})},
-                  {"variables", free_leaves(out.variables, {})},
-                  {"particle_system", particle_system},
-                  {"fields", free_leaves(out.fields, {"symmetric"})}});
-  };
-  container(root,
-            {{"initial_condition", fixed(out.initial_condition, {"file"})},
-             {"case",
-              [&](pugi::xml_node n) {
-                section_start(n, out.case_);
-                container(n, {{"workspace", workspace},
-                              {"equations", free_leaves(out.equations, {"condition"})}});
-              }},
-             {"parameter_space", fixed(out.parameter_space,
-                                       {"simulated_time", "print_interval", "confirm_on_exit",
-                                        "output_format", "file_start"})}});
+  read_simulation(root);
   return diags_.error_count() == errors;
 }
 

@@ -40,8 +40,8 @@ struct XmlCase {
   Section initial_condition;  ///< leaves: file
   Section case_;              ///< <case> itself (no leaves)
   Section constants, variables, fields, equations;
-  Section particle_system;    ///< <particle_system> itself (no leaves)
-  Section domain;             ///< leaves: minimum maximum cell_size boundary
+  Section particle_system;     ///< <particle_system> itself (no leaves)
+  Section domain;              ///< leaves: minimum maximum cell_size boundary
   std::vector<Section> grids;  ///< leaves: gid gpos gsize goffset gip_dist file
   Section parameter_space;     ///< leaves: simulated_time print_interval … file_start
 };

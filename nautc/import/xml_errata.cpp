@@ -72,8 +72,7 @@ void fix_sfm_target(std::vector<EquationText>& eqs, ImportReport& report,
           {q.line, "equation `" + q.xml_name + "`: `" + q.lhs + "=sfm(...)` overwrote `" + q.lhs +
                        "` with the acceleration sfm returns, while `" + y +
                        "`, which the next integration `" + next.lhs + "=" +
-                       stripped(next.rhs->source) +
-                       "` reads, was never set; imported as `" + y +
+                       stripped(next.rhs->source) + "` reads, was never set; imported as `" + y +
                        " = sfm.sfm(...)` (the paper's erratum)"});
       q.lhs = y;
       break;
@@ -116,8 +115,8 @@ void fix_two_argument_if(OExpr& e, const std::string& what, ImportReport& report
   if (!split_first_product(e.args[1], first)) return;
   std::string before = stripped(e.source);
   e.args.insert(e.args.begin() + 1, std::move(first));
-  e.source = e.text + "(" + e.args[0].source + "," + e.args[1].source + "," + e.args[2].source +
-             ")";
+  e.source =
+      e.text + "(" + e.args[0].source + "," + e.args[1].source + "," + e.args[2].source + ")";
   report.entries.push_back({e.range.line, what + ": `" + before +
                                               "` has two arguments (the original cannot run it); "
                                               "imported as `" +

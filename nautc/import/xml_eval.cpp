@@ -21,12 +21,18 @@ class Evaluator {
   std::optional<Tensor> eval(const OExpr& e) {
     if (fail_) return std::nullopt;
     switch (e.kind) {
-      case OExpr::Kind::number: return Tensor::scalar(e.number);
-      case OExpr::Kind::name: return name(e);
-      case OExpr::Kind::negate: return map1(e.args[0], [](double x) { return -x; });
-      case OExpr::Kind::binary: return binary(e);
-      case OExpr::Kind::tensor: return tensor(e);
-      case OExpr::Kind::call: return call(e);
+      case OExpr::Kind::number:
+        return Tensor::scalar(e.number);
+      case OExpr::Kind::name:
+        return name(e);
+      case OExpr::Kind::negate:
+        return map1(e.args[0], [](double x) { return -x; });
+      case OExpr::Kind::binary:
+        return binary(e);
+      case OExpr::Kind::tensor:
+        return tensor(e);
+      case OExpr::Kind::call:
+        return call(e);
     }
     return std::nullopt;
   }
@@ -117,11 +123,16 @@ class Evaluator {
   std::optional<Tensor> binary(const OExpr& e) {
     const OExpr &a = e.args[0], &b = e.args[1];
     switch (e.op) {
-      case '+': return map2(e, a, b, [](double x, double y) { return x + y; });
-      case '-': return map2(e, a, b, [](double x, double y) { return x - y; });
-      case ':': return map2(e, a, b, [](double x, double y) { return x * y; });
-      case '%': return map2(e, a, b, [](double x, double y) { return x / y; });
-      default: break;
+      case '+':
+        return map2(e, a, b, [](double x, double y) { return x + y; });
+      case '-':
+        return map2(e, a, b, [](double x, double y) { return x - y; });
+      case ':':
+        return map2(e, a, b, [](double x, double y) { return x * y; });
+      case '%':
+        return map2(e, a, b, [](double x, double y) { return x / y; });
+      default:
+        break;
     }
     auto x = eval(a), y = eval(b);
     if (!x || !y) return std::nullopt;
@@ -155,7 +166,9 @@ class Evaluator {
   const EvalEnv& env_;
 };
 
-double sgn(double x) { return (x > 0) - (x < 0); }
+double sgn(double x) {
+  return (x > 0) - (x < 0);
+}
 
 std::optional<Tensor> Evaluator::call(const OExpr& e) {
   std::string f = function_key(e.text);

@@ -50,9 +50,15 @@ std::string function_key(const std::string& name) {
 
 namespace {
 
-bool is_ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_ident_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+bool is_ident_start(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_ident_char(char c) {
+  return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+}
+bool is_digit(char c) {
+  return std::isdigit(static_cast<unsigned char>(c)) != 0;
+}
 
 struct Token {
   enum class Kind : std::uint8_t { number, ident, op, end };
@@ -74,7 +80,7 @@ class Parser {
       return std::nullopt;
     }
     std::optional<OExpr> e = allow_tensor ? tensor() : expr();
-    if (!e) return std::nullopt;
+    if (!e || failed_) return std::nullopt;
     const Token& t = peek();
     if (t.kind != Token::Kind::end) {
       if (t.kind == Token::Kind::op && (t.op == '|' || t.op == ';'))
@@ -161,16 +167,18 @@ class Parser {
     diags_.error(v_.range(b, e), std::move(msg));
   }
 
-  void finish(OExpr& e, std::size_t b, std::size_t end) const {
+  void finish(OExpr& e, std::size_t b, std::size_t end) {
     e.range = v_.range(b, end);
     e.source = v_.text.substr(b, end - b);
+    for (const OExpr& a : e.args) e.depth = std::max(e.depth, a.depth + 1);
+    if (e.depth > max_depth) error(b, end, "expression nested too deeply");
   }
 
   std::optional<OExpr> tensor() {
     std::size_t b = peek().begin;
     std::vector<OExpr> elems;
     int rows = 1, cols = 0, row_cols = 0;
-    while (true) {
+    while (!failed_) {
       auto e = expr();
       if (!e) return std::nullopt;
       elems.push_back(std::move(*e));
@@ -208,7 +216,7 @@ class Parser {
     }
     std::size_t b = peek().begin;
     auto lhs = term();
-    while (lhs && (at_op('+') || at_op('-'))) {
+    while (lhs && !failed_ && (at_op('+') || at_op('-'))) {
       char op = peek().op;
       ++pos_;
       auto rhs = term();
@@ -222,7 +230,7 @@ class Parser {
   std::optional<OExpr> term() {
     std::size_t b = peek().begin;
     auto lhs = unary();
-    while (lhs && (at_op('*') || at_op('/') || at_op(':') || at_op('%'))) {
+    while (lhs && !failed_ && (at_op('*') || at_op('/') || at_op(':') || at_op('%'))) {
       char op = peek().op;
       ++pos_;
       auto rhs = unary();
@@ -341,7 +349,7 @@ class Parser {
     c.text = text(name);
     c.name_range = v_.range(name.begin, name.end);
     if (!at_op(')')) {
-      while (true) {
+      while (!failed_) {
         auto arg = expr();
         if (!arg) return std::nullopt;
         c.args.push_back(std::move(*arg));

@@ -3,8 +3,9 @@
 /// mirrors it before any translation to .ntl.
 ///
 /// Needs: a ValueText, an attribute value with the XML byte offset of each of its characters.
-/// Guarantees: `parse_value` returns a tree whose every node has a valid range into the XML file,
-/// or reports exactly one syntax error (`CASE.xml:LINE:COL: error: …`) and returns nullopt.
+/// Guarantees: `parse_value` returns a tree whose every node has a valid range into the XML file
+/// and whose depth is at most 200 (so that recursive passes cannot overflow the stack), or
+/// reports exactly one syntax error (`CASE.xml:LINE:COL: error: …`) and returns nullopt.
 /// Precedence follows the original: `+ -` < `* / : %` < `^` (right-associative), unary minus;
 /// identifiers may be dotted (`sph.L0`, `e.k`); `|` (rows) and `;` (columns) build a tensor only
 /// at the top level of a value, and only where `allow_tensor` is set.
@@ -46,6 +47,7 @@ struct OExpr {
   SourceRange range;        ///< the whole expression
   SourceRange name_range;   ///< call: the function name
   std::string source;       ///< the expression's text as written
+  int depth = 1;            ///< nesting depth of the tree (the parser rejects deep input)
 };
 
 std::optional<OExpr> parse_value(const ValueText& value, Diagnostics& diags, bool allow_tensor);

@@ -9,8 +9,7 @@ namespace naut::xml {
 SanitizedName sanitize(const std::string& xml_name, const std::set<std::string>& taken) {
   SanitizedName out;
   std::string n;
-  for (char c : xml_name)
-    n += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  for (char c : xml_name) n += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
   if (n != xml_name) out.reason = "`" + xml_name + "` is not a valid .ntl name";
   if (n.empty() || std::isdigit(static_cast<unsigned char>(n[0]))) {
     n = "_" + n;
@@ -26,8 +25,10 @@ SanitizedName sanitize(const std::string& xml_name, const std::set<std::string>&
     std::string base = n;
     int k = 2;
     while (taken.count(n) || ntl_reserved_reason(n)) n = base + "_" + std::to_string(k++);
-    if (out.reason.empty()) out.reason = "`" + base + "` is already taken";
-    else out.reason += " and `" + base + "` is already taken";
+    if (out.reason.empty())
+      out.reason = "`" + base + "` is already taken";
+    else
+      out.reason += " and `" + base + "` is already taken";
   }
   out.name = n;
   return out;

@@ -121,29 +121,30 @@ constexpr FnInfo table[] = {
 };
 // clang-format on
 
-constexpr std::string_view kernels[] = {
-    "Wp22210", "Wp22220", "Wp22230", "Wp32210", "Wp32220", "Wp32230",
-    "Wp52210", "Wp52220", "Wp52230", "We21010", "We21020", "We21030"};
+constexpr std::string_view kernels[] = {"Wp22210", "Wp22220", "Wp22230", "Wp32210",
+                                        "Wp32220", "Wp32230", "Wp52210", "Wp52220",
+                                        "Wp52230", "We21010", "We21020", "We21030"};
 
 constexpr std::string_view original_builtins[] = {
-    "r",     "id",   "gid", "dt",     "pi",       "true",      "false", "e_i",
-    "e_j",   "e_k",  "ASCII", "BINARY", "periodic", "symmetric", "cutoff"};
+    "r",   "id",  "gid",   "dt",     "pi",       "true",      "false", "e_i",
+    "e_j", "e_k", "ASCII", "BINARY", "periodic", "symmetric", "cutoff"};
 
 constexpr std::string_view ntl_keywords[] = {
-    "dimensions", "use",   "seed",  "const", "param", "var",   "field", "domain",
-    "particles",  "fn",    "pair",  "step",  "run",   "output", "let",  "sum",
-    "within",     "including", "self", "plus", "where", "until", "every", "as",
-    "fields",     "and",   "or",    "not",   "true",  "false", "for",   "steps", "all"};
+    "dimensions", "use",  "seed",  "const", "param",  "var", "field",  "domain", "particles",
+    "fn",         "pair", "step",  "run",   "output", "let", "sum",    "within", "including",
+    "self",       "plus", "where", "until", "every",  "as",  "fields", "and",    "or",
+    "not",        "true", "false", "for",   "steps",  "all"};
 
 constexpr std::string_view ntl_builtins[] = {
-    "r", "id", "t", "pi", "e_x", "e_y", "e_z", "r_ij", "d_ij", "n_ij",
-    "abs", "sqrt", "cbrt", "exp", "log", "log10", "sin", "cos", "tan", "asin", "acos", "atan",
-    "sinh", "cosh", "tanh", "floor", "ceil", "round", "sign", "atan2", "pow", "clamp", "mod",
-    "dot", "cross", "perp", "norm", "normalize", "outer", "emul", "ediv", "transpose", "trace",
-    "det", "inverse", "identity", "if", "rand", "euler", "predictor", "corrector", "verlet_r",
-    "verlet_v", "mean", "min", "max", "kernel", "kernel_deriv", "elem", "vtk", "vtk_binary",
-    "hdf5", "none", "cell", "lattice", "file", "snapshot", "boundary", "periodic", "symmetric",
-    "cutoff"};
+    "r",       "id",           "t",         "pi",       "e_x",        "e_y",       "e_z",   "r_ij",
+    "d_ij",    "n_ij",         "abs",       "sqrt",     "cbrt",       "exp",       "log",   "log10",
+    "sin",     "cos",          "tan",       "asin",     "acos",       "atan",      "sinh",  "cosh",
+    "tanh",    "floor",        "ceil",      "round",    "sign",       "atan2",     "pow",   "clamp",
+    "mod",     "dot",          "cross",     "perp",     "norm",       "normalize", "outer", "emul",
+    "ediv",    "transpose",    "trace",     "det",      "inverse",    "identity",  "if",    "rand",
+    "euler",   "predictor",    "corrector", "verlet_r", "verlet_v",   "mean",      "min",   "max",
+    "kernel",  "kernel_deriv", "elem",      "vtk",      "vtk_binary", "hdf5",      "none",  "cell",
+    "lattice", "file",         "snapshot",  "boundary", "periodic",   "symmetric", "cutoff"};
 
 constexpr std::string_view kernel_families[] = {
     "quadratic", "cubic", "wendland_c2", "wendland_c4", "quintic", "gaussian", "tophat", "cone"};
@@ -163,10 +164,16 @@ const FnInfo* find_function(std::string_view key) {
   return nullptr;
 }
 
-std::span<const FnInfo> function_table() { return table; }
+std::span<const FnInfo> function_table() {
+  return table;
+}
 
-std::span<const std::string_view> kernel_names() { return kernels; }
-bool is_kernel_name(std::string_view name) { return contains(kernels, name); }
+std::span<const std::string_view> kernel_names() {
+  return kernels;
+}
+bool is_kernel_name(std::string_view name) {
+  return contains(kernels, name);
+}
 
 bool is_original_builtin(std::string_view name) {
   std::string n(name);
@@ -183,7 +190,8 @@ std::optional<std::string> ntl_reserved_reason(std::string_view name) {
   for (std::string_view fam : kernel_families) {
     if (n == fam) return "`" + n + "` is a kernel name in .ntl";
     for (std::string_view suffix : {"_1d", "_2d", "_3d"})
-      if (n == std::string(fam) + std::string(suffix)) return "`" + n + "` is a kernel name in .ntl";
+      if (n == std::string(fam) + std::string(suffix))
+        return "`" + n + "` is a kernel name in .ntl";
   }
   if (n.starts_with("Wp") && n.size() == 7) return "`" + n + "` is a kernel name in .ntl";
   if (contains(modules, n)) return "`" + n + "` is a library module name in .ntl";

@@ -26,26 +26,26 @@ enum class FnKind : std::uint8_t {
 /// The shape of an interaction's result, from its arguments.
 enum class ResultRule : std::uint8_t {
   none,
-  like_arg,     ///< the shape of argument `shape_arg`
-  gradient,     ///< scalar → vector, vector → matrix
-  divergence,   ///< vector → scalar, matrix → vector
-  vector,       ///< always a vector
-  matrix,       ///< always a matrix
-  square,       ///< scalar → scalar, vector → matrix (an outer product)
-  scalar,       ///< always a scalar
-  torque,       ///< a vector in 3-D, a scalar in 2-D
+  like_arg,    ///< the shape of argument `shape_arg`
+  gradient,    ///< scalar → vector, vector → matrix
+  divergence,  ///< vector → scalar, matrix → vector
+  vector,      ///< always a vector
+  matrix,      ///< always a matrix
+  square,      ///< scalar → scalar, vector → matrix (an outer product)
+  scalar,      ///< always a scalar
+  torque,      ///< a vector in 3-D, a scalar in 2-D
 };
 
 struct FnInfo {
-  std::string_view key{};     ///< as function_key spells the original's name
+  std::string_view key{};  ///< as function_key spells the original's name
   int min_args = 0, max_args = 0;
   FnKind kind = FnKind::none;
   std::string_view target{};  ///< .ntl name (for interactions: the pair inside `module`)
   std::string_view module{};  ///< interactions: the lib/ module
-  int kernel_arg = -1;      ///< interactions: index of the kernel argument
+  int kernel_arg = -1;        ///< interactions: index of the kernel argument
   ResultRule result = ResultRule::none;
   int shape_arg = 0;
-  std::string_view note{};    ///< none: why; others: what the report says about its use (if any)
+  std::string_view note{};       ///< none: why; others: what the report says about its use (if any)
   std::string_view target_2d{};  ///< interactions: the pair for a 2-D case, when it differs
   /// interactions: the pair for the other argument shape (gradient: a vector A; divergence: a
   /// matrix A; square: a vector A), when lib/ splits the operator by shape.

@@ -256,6 +256,12 @@ class Lowerer {
       emit_stored_sums(other);
       std::erase_if(h.sums, [&](const Call* c) { return out_.sums.count(c) > 0; });
     }
+    if (!opt_.fusion && h.sums.size() > 1) {
+      // No fusion: every pair sum its own pass; all but the first are stored for the equation.
+      close_loop();
+      emit_stored_sums({h.sums.begin() + 1, h.sums.end()});
+      h.sums.resize(1);
+    }
     for (const Call* c : h.sums) collect_instance_reads(*instance_of(*c), h.sum_reads);
     append(a, h, kind);
   }

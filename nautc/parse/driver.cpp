@@ -114,8 +114,13 @@ void parse_chunks(ParseState& state, ast::Module& module) {
     }
     for (std::size_t k = first; k < last; ++k) {
       strategy->set_chunk(&state.chunks[k]);
-      P::ChunkContext* tree = parser->chunk();
-      if (auto item = builder.item(tree->statement())) module.items.push_back(std::move(*item));
+      try {
+        P::ChunkContext* tree = parser->chunk();
+        if (auto item = builder.item(tree->statement())) module.items.push_back(std::move(*item));
+      } catch (const antlr4::RuntimeException& e) {  // not expected: recovery ends every chunk
+        state.error_at(state.chunks[k].first,
+                       std::string("internal compiler error while parsing: ") + e.what());
+      }
       parser->getTreeTracker().reset();  // the tree is done with
       while (stream.LT(-1) && stream.LT(-1)->getType() != P::END &&
              stream.LA(1) != antlr4::Token::EOF)

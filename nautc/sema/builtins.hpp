@@ -35,27 +35,27 @@
 namespace naut::sema {
 
 enum class BuiltinRule : unsigned char {
-  elementwise1,   ///< T → T
-  elementwise2,   ///< (T, T), (T, s), (s, T) → T
-  clamp,          ///< (T, T|s, T|s) → T
-  emul,           ///< (T, T) → T
-  dot,            ///< (v, v) → s
-  cross,          ///< (v, v) → v, 3-D only
-  perp,           ///< v → v, 2-D only
-  norm,           ///< v → s
-  normalize,      ///< v → v
-  outer,          ///< (v, v) → M
-  matrix_unary,   ///< M → M (transpose, inverse)
-  matrix_scalar,  ///< M → s (trace, det)
-  identity,       ///< () → M
-  if_,            ///< (b, T, T) → T
-  rand,           ///< (s, s) → s, per-particle
-  elem,           ///< (M|v, s, s) → s
-  integrator,     ///< (T, T, s) → T: euler predictor corrector verlet_v
-  verlet_r,       ///< (T, T, T, s) → T
-  kernel,         ///< (K, s, s) → s
-  reduce_sum,     ///< T → T, global (sum, mean)
-  reduce_extremum ///< s → s, global (max, min)
+  elementwise1,    ///< T → T
+  elementwise2,    ///< (T, T), (T, s), (s, T) → T
+  clamp,           ///< (T, T|s, T|s) → T
+  emul,            ///< (T, T) → T
+  dot,             ///< (v, v) → s
+  cross,           ///< (v, v) → v, 3-D only
+  perp,            ///< v → v, 2-D only
+  norm,            ///< v → s
+  normalize,       ///< v → v
+  outer,           ///< (v, v) → M
+  matrix_unary,    ///< M → M (transpose, inverse)
+  matrix_scalar,   ///< M → s (trace, det)
+  identity,        ///< () → M
+  if_,             ///< (b, T, T) → T
+  rand,            ///< (s, s) → s, per-particle
+  elem,            ///< (M|v, s, s) → s
+  integrator,      ///< (T, T, s) → T: euler predictor corrector verlet_v
+  verlet_r,        ///< (T, T, T, s) → T
+  kernel,          ///< (K, s, s) → s
+  reduce_sum,      ///< T → T, global (sum, mean)
+  reduce_extremum  ///< s → s, global (max, min)
 };
 
 struct Builtin {

@@ -25,9 +25,9 @@ struct Entity {
 
 /// One module's names (the case is module 0).
 struct Scope {
-  std::string name;                      ///< module name ("" for the case)
-  std::vector<int> uses;                 ///< indices into Program::modules, in `use` order
-  std::map<std::string, Entity> names;   ///< own declarations by their unqualified name
+  std::string name;                     ///< module name ("" for the case)
+  std::vector<int> uses;                ///< indices into Program::modules, in `use` order
+  std::map<std::string, Entity> names;  ///< own declarations by their unqualified name
   std::string qualify(const std::string& n) const { return name.empty() ? n : name + "." + n; }
 };
 
@@ -55,13 +55,14 @@ class Context {
   Diagnostics& diags;
   const SemaOptions& opts;
 
-  int dim = 3;             ///< the case's dimension (3 when missing or invalid)
-  bool dim_known = false;  ///< false: skip checks against the dimension
-  std::vector<Scope> scopes;                       ///< parallel to program.modules
-  std::vector<SymbolInfo> info;                    ///< parallel to program.symbols
-  std::vector<int> function_module, pair_module;   ///< parallel to functions / pairs
-  std::vector<bool> function_used, pair_used;      ///< parallel to functions / pairs
-  std::map<std::string, int, std::less<>> builtins;  ///< r id gid t dt pi e_x e_y e_z r_ij d_ij n_ij
+  int dim = 3;                   ///< the case's dimension (3 when missing or invalid)
+  bool dim_known = false;        ///< false: skip checks against the dimension
+  std::vector<Scope> scopes;     ///< parallel to program.modules
+  std::vector<SymbolInfo> info;  ///< parallel to program.symbols
+  std::vector<int> function_module, pair_module;  ///< parallel to functions / pairs
+  std::vector<bool> function_used, pair_used;     ///< parallel to functions / pairs
+  std::map<std::string, int, std::less<>>
+      builtins;  ///< r id gid t dt pi e_x e_y e_z r_ij d_ij n_ij
   std::unordered_map<const ast::Expr*, ParamOrigin> param_origins;
   std::vector<int> equation_lhs;  ///< per step equation: its LHS symbol, -1 when invalid
   std::vector<double> cell_size;  ///< per axis, when the domain's cell folds (else empty)

@@ -32,14 +32,19 @@ ConstValue tensor(Type t) {
   c.type.locality = Locality::constant;
   return c;
 }
-bool is_scalar(const ConstValue& c) { return c.type.shape == Shape::scalar; }
-int n_of(const ConstValue& c) { return c.type.components(); }
+bool is_scalar(const ConstValue& c) {
+  return c.type.shape == Shape::scalar;
+}
+int n_of(const ConstValue& c) {
+  return c.type.components();
+}
 double at(const ConstValue& m, int r, int c) {
   return m.v[static_cast<std::size_t>(r * m.type.dim + c)];
 }
 
 /// a op b component-wise, with a scalar broadcast to the other operand's shape.
-ConstValue zip(const ConstValue& a, const ConstValue& b, const std::function<double(double, double)>& f) {
+ConstValue zip(const ConstValue& a, const ConstValue& b,
+               const std::function<double(double, double)>& f) {
   ConstValue out = tensor(is_scalar(a) ? b.type : a.type);
   for (int k = 0; k < n_of(out); ++k) {
     const double x = is_scalar(a) ? a.v[0] : a.v[static_cast<std::size_t>(k)];
@@ -49,7 +54,8 @@ ConstValue zip(const ConstValue& a, const ConstValue& b, const std::function<dou
   return out;
 }
 ConstValue map(ConstValue a, const std::function<double(double)>& f) {
-  for (int k = 0; k < n_of(a); ++k) a.v[static_cast<std::size_t>(k)] = f(a.v[static_cast<std::size_t>(k)]);
+  for (int k = 0; k < n_of(a); ++k)
+    a.v[static_cast<std::size_t>(k)] = f(a.v[static_cast<std::size_t>(k)]);
   return a;
 }
 
@@ -141,7 +147,8 @@ class Evaluator {
     if (n == 0 || n > 3) return std::nullopt;
     if (elems[0].type.shape == Shape::scalar) {
       ConstValue out = tensor(Type::vector(n));
-      for (int k = 0; k < n; ++k) out.v[static_cast<std::size_t>(k)] = elems[static_cast<std::size_t>(k)].v[0];
+      for (int k = 0; k < n; ++k)
+        out.v[static_cast<std::size_t>(k)] = elems[static_cast<std::size_t>(k)].v[0];
       return out;
     }
     ConstValue out = tensor(Type::matrix(n));
@@ -149,7 +156,8 @@ class Evaluator {
       if (row.type.shape != Shape::vector || row.type.dim != n) return std::nullopt;
     for (int r = 0; r < n; ++r)
       for (int k = 0; k < n; ++k)
-        out.v[static_cast<std::size_t>(r * n + k)] = elems[static_cast<std::size_t>(r)].v[static_cast<std::size_t>(k)];
+        out.v[static_cast<std::size_t>(r * n + k)] =
+            elems[static_cast<std::size_t>(r)].v[static_cast<std::size_t>(k)];
     return out;
   }
 
@@ -174,34 +182,46 @@ Opt Evaluator::node(const Expr& e, const ast::Binary& b) {
   if (!y) return y;
   switch (b.op) {
     case ast::BinaryOp::and_:
-    case ast::BinaryOp::or_: return boolean(y->v[0] != 0);
-    case ast::BinaryOp::lt: return boolean(x->v[0] < y->v[0]);
-    case ast::BinaryOp::le: return boolean(x->v[0] <= y->v[0]);
-    case ast::BinaryOp::gt: return boolean(x->v[0] > y->v[0]);
-    case ast::BinaryOp::ge: return boolean(x->v[0] >= y->v[0]);
+    case ast::BinaryOp::or_:
+      return boolean(y->v[0] != 0);
+    case ast::BinaryOp::lt:
+      return boolean(x->v[0] < y->v[0]);
+    case ast::BinaryOp::le:
+      return boolean(x->v[0] <= y->v[0]);
+    case ast::BinaryOp::gt:
+      return boolean(x->v[0] > y->v[0]);
+    case ast::BinaryOp::ge:
+      return boolean(x->v[0] >= y->v[0]);
     case ast::BinaryOp::eq:
     case ast::BinaryOp::ne: {
       bool same = true;
-      for (int k = 0; k < n_of(*x); ++k) same = same && x->v[static_cast<std::size_t>(k)] == y->v[static_cast<std::size_t>(k)];
+      for (int k = 0; k < n_of(*x); ++k)
+        same = same && x->v[static_cast<std::size_t>(k)] == y->v[static_cast<std::size_t>(k)];
       return boolean(same == (b.op == ast::BinaryOp::eq));
     }
-    default: return arithmetic(e, b.op, *x, *y);
+    default:
+      return arithmetic(e, b.op, *x, *y);
   }
 }
 
-Opt Evaluator::arithmetic(const Expr& e, ast::BinaryOp op, const ConstValue& a, const ConstValue& b) {
+Opt Evaluator::arithmetic(const Expr& e, ast::BinaryOp op, const ConstValue& a,
+                          const ConstValue& b) {
   const auto& bin = std::get<ast::Binary>(e.node);
   switch (op) {
-    case ast::BinaryOp::add: return zip(a, b, std::plus<>());
-    case ast::BinaryOp::sub: return zip(a, b, std::minus<>());
-    case ast::BinaryOp::mul: return multiply(a, b);
+    case ast::BinaryOp::add:
+      return zip(a, b, std::plus<>());
+    case ast::BinaryOp::sub:
+      return zip(a, b, std::minus<>());
+    case ast::BinaryOp::mul:
+      return multiply(a, b);
     case ast::BinaryOp::div:
       if (b.v[0] == 0) return fail(*bin.rhs, "division by zero");
       return zip(a, b, std::divides<>());
     default: {
       const double x = a.v[0], y = b.v[0];
       if (x == 0 && y < 0) return fail(e, "zero raised to a negative power");
-      if (x < 0 && std::floor(y) != y) return fail(e, "a negative number raised to a non-integer power");
+      if (x < 0 && std::floor(y) != y)
+        return fail(e, "a negative number raised to a non-integer power");
       return scalar(std::pow(x, y));
     }
   }
@@ -233,7 +253,8 @@ Opt Evaluator::node(const Expr& e, const ast::Call& c) {
     if (!r) return r;
     if (r->v[0] <= 0) return fail(*c.args[2], c.builtin + "() needs a positive support radius");
     const double d0 = std::fabs(d->v[0]);
-    return scalar(c.builtin == "kernel" ? kernel_value(*k, d0, r->v[0]) : kernel_derivative(*k, d0, r->v[0]));
+    return scalar(c.builtin == "kernel" ? kernel_value(*k, d0, r->v[0])
+                                        : kernel_derivative(*k, d0, r->v[0]));
   }
   std::vector<ConstValue> args;
   for (const auto& a : c.args) {
@@ -295,7 +316,8 @@ Opt Evaluator::call_vector(const std::string& name, const std::vector<ConstValue
     const ConstValue& y = a[1];
     ConstValue out = tensor(x.type);
     for (int k = 0; k < 3; ++k)
-      out.v[static_cast<std::size_t>(k)] = v(x, (k + 1) % 3) * v(y, (k + 2) % 3) - v(x, (k + 2) % 3) * v(y, (k + 1) % 3);
+      out.v[static_cast<std::size_t>(k)] =
+          v(x, (k + 1) % 3) * v(y, (k + 2) % 3) - v(x, (k + 2) % 3) * v(y, (k + 1) % 3);
     return out;
   }
   if (name == "perp" && d == 2) {
@@ -325,21 +347,32 @@ Opt Evaluator::call_vector(const std::string& name, const std::vector<ConstValue
 Opt Evaluator::call_unary(const Expr& e, const std::string& name, const ConstValue& a) {
   using F = double (*)(double);
   static const std::pair<const char*, F> plain[] = {
-      {"abs", [](double x) { return std::fabs(x); }},   {"cbrt", [](double x) { return std::cbrt(x); }},
-      {"exp", [](double x) { return std::exp(x); }},    {"sin", [](double x) { return std::sin(x); }},
-      {"cos", [](double x) { return std::cos(x); }},    {"tan", [](double x) { return std::tan(x); }},
-      {"atan", [](double x) { return std::atan(x); }},  {"sinh", [](double x) { return std::sinh(x); }},
-      {"cosh", [](double x) { return std::cosh(x); }},  {"tanh", [](double x) { return std::tanh(x); }},
-      {"floor", [](double x) { return std::floor(x); }}, {"ceil", [](double x) { return std::ceil(x); }},
+      {"abs", [](double x) { return std::fabs(x); }},
+      {"cbrt", [](double x) { return std::cbrt(x); }},
+      {"exp", [](double x) { return std::exp(x); }},
+      {"sin", [](double x) { return std::sin(x); }},
+      {"cos", [](double x) { return std::cos(x); }},
+      {"tan", [](double x) { return std::tan(x); }},
+      {"atan", [](double x) { return std::atan(x); }},
+      {"sinh", [](double x) { return std::sinh(x); }},
+      {"cosh", [](double x) { return std::cosh(x); }},
+      {"tanh", [](double x) { return std::tanh(x); }},
+      {"floor", [](double x) { return std::floor(x); }},
+      {"ceil", [](double x) { return std::ceil(x); }},
       {"round", [](double x) { return std::round(x); }},
-      {"sign", [](double x) { return x > 0 ? 1.0 : x < 0 ? -1.0 : 0.0; }},
-      {"sqrt", [](double x) { return std::sqrt(x); }},  {"log", [](double x) { return std::log(x); }},
-      {"log10", [](double x) { return std::log10(x); }}, {"asin", [](double x) { return std::asin(x); }},
+      {"sign", [](double x) { return x > 0   ? 1.0
+                                     : x < 0 ? -1.0
+                                             : 0.0; }},
+      {"sqrt", [](double x) { return std::sqrt(x); }},
+      {"log", [](double x) { return std::log(x); }},
+      {"log10", [](double x) { return std::log10(x); }},
+      {"asin", [](double x) { return std::asin(x); }},
       {"acos", [](double x) { return std::acos(x); }},
   };
   for (int k = 0; k < n_of(a); ++k) {
     const double x = a.v[static_cast<std::size_t>(k)];
-    if (name == "sqrt" && x < 0) return fail(e, "sqrt() of a negative number (" + format_number(x) + ")");
+    if (name == "sqrt" && x < 0)
+      return fail(e, "sqrt() of a negative number (" + format_number(x) + ")");
     if ((name == "log" || name == "log10") && x <= 0)
       return fail(e, name + "() of a number that is not positive (" + format_number(x) + ")");
     if ((name == "asin" || name == "acos") && std::fabs(x) > 1)
@@ -350,7 +383,8 @@ Opt Evaluator::call_unary(const Expr& e, const std::string& name, const ConstVal
   return std::nullopt;
 }
 
-Opt Evaluator::call_binary(const Expr& e, const std::string& name, const ConstValue& a, const ConstValue& b) {
+Opt Evaluator::call_binary(const Expr& e, const std::string& name, const ConstValue& a,
+                           const ConstValue& b) {
   if (name == "min") return zip(a, b, [](double x, double y) { return x < y ? x : y; });
   if (name == "max") return zip(a, b, [](double x, double y) { return x > y ? x : y; });
   if (name == "atan2") return zip(a, b, [](double y, double x) { return std::atan2(y, x); });
@@ -380,8 +414,8 @@ Opt Evaluator::call_binary(const Expr& e, const std::string& name, const ConstVa
 std::optional<ast::ConstValue> fold_symbol(Context& ctx, int k, const EvalOptions& opts) {
   ast::Symbol& s = ctx.program.symbols[static_cast<std::size_t>(k)];
   SymbolInfo& info = ctx.info[static_cast<std::size_t>(k)];
-  const bool foldable = s.kind == ast::SymbolKind::const_ ||
-                        (s.kind == ast::SymbolKind::param && opts.params);
+  const bool foldable =
+      s.kind == ast::SymbolKind::const_ || (s.kind == ast::SymbolKind::param && opts.params);
   if (s.kind == ast::SymbolKind::kernel || s.kind == ast::SymbolKind::builtin) return s.value;
   if (!foldable) return std::nullopt;
   if (s.value || info.fold_done || !s.init) return s.value;
@@ -406,7 +440,8 @@ std::optional<int> kernel_of(const Context& ctx, const ast::Expr& e, int depth) 
   if (auto* n = std::get_if<ast::NameRef>(&e.node); n && n->symbol >= 0) {
     const ast::Symbol& s = ctx.program.symbols[static_cast<std::size_t>(n->symbol)];
     if (s.kind == ast::SymbolKind::kernel && s.value) return static_cast<int>(s.value->v[0]);
-    if (s.kind == ast::SymbolKind::const_ && s.init && s.init != &e) return kernel_of(ctx, *s.init, depth + 1);
+    if (s.kind == ast::SymbolKind::const_ && s.init && s.init != &e)
+      return kernel_of(ctx, *s.init, depth + 1);
     return std::nullopt;
   }
   if (auto* c = std::get_if<ast::Call>(&e.node); c && c->expansion)
@@ -414,10 +449,13 @@ std::optional<int> kernel_of(const Context& ctx, const ast::Expr& e, int depth) 
   return std::nullopt;
 }
 
-std::optional<int> kernel_of(const Context& ctx, const ast::Expr& e) { return kernel_of(ctx, e, 0); }
+std::optional<int> kernel_of(const Context& ctx, const ast::Expr& e) {
+  return kernel_of(ctx, e, 0);
+}
 
 std::vector<double> fold_per_axis(Context& ctx, const ast::Expr& e) {
-  auto v = e.type.known() && e.type.locality == Locality::constant ? evaluate(ctx, e) : std::nullopt;
+  auto v =
+      e.type.known() && e.type.locality == Locality::constant ? evaluate(ctx, e) : std::nullopt;
   if (!v || (v->type.shape != Shape::scalar && v->type.shape != Shape::vector)) return {};
   std::vector<double> out(static_cast<std::size_t>(ctx.dim), v->v[0]);
   if (v->type.shape == Shape::vector)

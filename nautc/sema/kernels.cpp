@@ -36,23 +36,34 @@ std::optional<KernelInfo> find_original(std::string_view name) {
 template <template <int> class K>
 double eval(int dim, bool derivative, double d, double R) {
   switch (dim) {
-    case 1: return derivative ? K<1>::dw(d, R) : K<1>::w(d, R);
-    case 2: return derivative ? K<2>::dw(d, R) : K<2>::w(d, R);
-    default: return derivative ? K<3>::dw(d, R) : K<3>::w(d, R);
+    case 1:
+      return derivative ? K<1>::dw(d, R) : K<1>::w(d, R);
+    case 2:
+      return derivative ? K<2>::dw(d, R) : K<2>::w(d, R);
+    default:
+      return derivative ? K<3>::dw(d, R) : K<3>::w(d, R);
   }
 }
 
 double evaluate(KernelInfo k, bool derivative, double d, double R) {
   namespace nk = nrt::kernels;
   switch (k.family) {
-    case KernelFamily::quadratic: return eval<nk::quadratic>(k.dim, derivative, d, R);
-    case KernelFamily::cubic: return eval<nk::cubic>(k.dim, derivative, d, R);
-    case KernelFamily::wendland_c2: return eval<nk::wendland_c2>(k.dim, derivative, d, R);
-    case KernelFamily::wendland_c4: return eval<nk::wendland_c4>(k.dim, derivative, d, R);
-    case KernelFamily::quintic: return eval<nk::quintic>(k.dim, derivative, d, R);
-    case KernelFamily::gaussian: return eval<nk::gaussian>(k.dim, derivative, d, R);
-    case KernelFamily::tophat: return eval<nk::tophat>(k.dim, derivative, d, R);
-    case KernelFamily::cone: return eval<nk::cone>(k.dim, derivative, d, R);
+    case KernelFamily::quadratic:
+      return eval<nk::quadratic>(k.dim, derivative, d, R);
+    case KernelFamily::cubic:
+      return eval<nk::cubic>(k.dim, derivative, d, R);
+    case KernelFamily::wendland_c2:
+      return eval<nk::wendland_c2>(k.dim, derivative, d, R);
+    case KernelFamily::wendland_c4:
+      return eval<nk::wendland_c4>(k.dim, derivative, d, R);
+    case KernelFamily::quintic:
+      return eval<nk::quintic>(k.dim, derivative, d, R);
+    case KernelFamily::gaussian:
+      return eval<nk::gaussian>(k.dim, derivative, d, R);
+    case KernelFamily::tophat:
+      return eval<nk::tophat>(k.dim, derivative, d, R);
+    case KernelFamily::cone:
+      return eval<nk::cone>(k.dim, derivative, d, R);
   }
   return 0.0;
 }
@@ -75,7 +86,9 @@ std::optional<KernelInfo> find_kernel(std::string_view name, int case_dim) {
   return std::nullopt;
 }
 
-bool is_kernel_name(std::string_view name) { return find_kernel(name, 3).has_value(); }
+bool is_kernel_name(std::string_view name) {
+  return find_kernel(name, 3).has_value();
+}
 
 const std::vector<std::string>& kernel_names() {
   static const std::vector<std::string> names = [] {
@@ -101,7 +114,11 @@ std::string_view family_name(KernelFamily family) {
   return family_names[static_cast<std::size_t>(family)];
 }
 
-double kernel_value(KernelInfo k, double d, double R) { return evaluate(k, false, d, R); }
-double kernel_derivative(KernelInfo k, double d, double R) { return evaluate(k, true, d, R); }
+double kernel_value(KernelInfo k, double d, double R) {
+  return evaluate(k, false, d, R);
+}
+double kernel_derivative(KernelInfo k, double d, double R) {
+  return evaluate(k, true, d, R);
+}
 
 }  // namespace naut::sema

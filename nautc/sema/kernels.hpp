@@ -1,9 +1,9 @@
 #pragma once
 /// The kernel table: every kernel name the language knows, mapped to a family and a dimension.
 ///
-/// Names (docs/language.md "Kernels"): the families `quadratic cubic wendland_c2 wendland_c4 quintic
-/// gaussian tophat cone`, each also with a suffix `_1d _2d _3d` (unsuffixed names take the case's
-/// dimension), and the original Nauticle's names: `Wp22210 Wp22220 Wp22230` (quadratic),
+/// Names (docs/language.md "Kernels"): the families `quadratic cubic wendland_c2 wendland_c4
+/// quintic gaussian tophat cone`, each also with a suffix `_1d _2d _3d` (unsuffixed names take the
+/// case's dimension), and the original Nauticle's names: `Wp22210 Wp22220 Wp22230` (quadratic),
 /// `Wp32210 Wp32220 Wp32230` (cubic), `Wp52210 Wp52220 Wp52230` (wendland_c2),
 /// `We21010 We21020 We21030` (gaussian), HEAD's `Wp01110 Wp01120 Wp01130` (tophat) and
 /// `Wp11110 Wp11120 Wp11130` (cone); the fourth digit is the dimension.
@@ -41,7 +41,9 @@ bool is_kernel_name(std::string_view name);
 /// Every kernel spelling, for "did you mean" suggestions.
 const std::vector<std::string>& kernel_names();
 
-constexpr int kernel_id(KernelInfo k) { return static_cast<int>(k.family) * 4 + k.dim; }
+constexpr int kernel_id(KernelInfo k) {
+  return static_cast<int>(k.family) * 4 + k.dim;
+}
 /// The inverse of kernel_id(); nullopt when `id` is not a valid kernel id.
 std::optional<KernelInfo> kernel_from_id(int id);
 /// "quadratic", "cubic", …: the family's name, which is also nrt::kernels' struct name.

@@ -107,7 +107,7 @@ std::string did_you_mean(std::string_view name, const std::vector<std::string>& 
   for (const auto& c : candidates) {
     if (c == name) continue;
     const int d = edit_distance(name, c);
-    if (d >= len || d >= static_cast<int>(c.size())) continue;
+    if (d >= len) continue;
     if (d < best || (d == best && c < choice)) {
       best = d;
       choice = c;
@@ -128,17 +128,27 @@ bool is_pair_quantity(const ast::Symbol& s) {
 
 std::string kind_word(const ast::Symbol& s) {
   switch (s.kind) {
-    case ast::SymbolKind::const_: return "const";
-    case ast::SymbolKind::param: return "param";
-    case ast::SymbolKind::var: return "var";
-    case ast::SymbolKind::field: return "field";
-    case ast::SymbolKind::kernel: return "kernel name";
-    case ast::SymbolKind::let: return "let";
-    case ast::SymbolKind::module: return "module";
-    default: return "built-in";
+    case ast::SymbolKind::const_:
+      return "const";
+    case ast::SymbolKind::param:
+      return "param";
+    case ast::SymbolKind::var:
+      return "var";
+    case ast::SymbolKind::field:
+      return "field";
+    case ast::SymbolKind::kernel:
+      return "kernel name";
+    case ast::SymbolKind::let:
+      return "let";
+    case ast::SymbolKind::module:
+      return "module";
+    default:
+      return "built-in";
   }
 }
 
-std::string describe(const ast::Symbol& s) { return kind_word(s) + " '" + s.name + "'"; }
+std::string describe(const ast::Symbol& s) {
+  return kind_word(s) + " '" + s.name + "'";
+}
 
 }  // namespace naut::sema

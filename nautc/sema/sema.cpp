@@ -22,7 +22,8 @@ namespace naut {
 
 bool analyze(ast::Program& program, SourceManager& sources, Diagnostics& diags,
              const SemaOptions& opts) {
-  assert(program.modules.size() == 1 && "internal compiler error: analyze() needs the parsed case only");
+  assert(program.modules.size() == 1 &&
+         "internal compiler error: analyze() needs the parsed case only");
   sema::Context ctx(program, sources, diags, opts);
   sema::load_modules(ctx);
   sema::check_structure(ctx);

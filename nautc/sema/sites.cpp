@@ -40,8 +40,8 @@ void add_case_item(const Context& ctx, std::vector<Site>& out, ast::Item& item) 
   } else if (auto* d = std::get_if<ast::DomainDecl>(&item.node)) {
     if (d != ctx.program.domain) return;
     for (auto& e : d->entries)
-      add(out, e.key.name == "boundary" ? SiteKind::boundary : SiteKind::domain, 0,
-          e.value.get(), e.key.name);
+      add(out, e.key.name == "boundary" ? SiteKind::boundary : SiteKind::domain, 0, e.value.get(),
+          e.key.name);
   } else if (auto* p = std::get_if<ast::ParticlesDecl>(&item.node)) {
     for (auto& a : p->args) add(out, SiteKind::lattice_arg, 0, a.value.get(), a.name.name);
     add(out, SiteKind::particles_gid, 0, p->gid.get(), p->name.name);

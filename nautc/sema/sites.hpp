@@ -13,10 +13,10 @@ enum class SiteKind : std::uint8_t {
   param_init,
   var_init,
   field_init,
-  equation,       ///< expr is the rhs, `where` the condition (may be null)
-  domain,         ///< label is the key (cell, min, max); not boundary
-  boundary,       ///< the domain's boundary entry: names, not values
-  lattice_arg,    ///< label is the argument name
+  equation,     ///< expr is the rhs, `where` the condition (may be null)
+  domain,       ///< label is the key (cell, min, max); not boundary
+  boundary,     ///< the domain's boundary entry: names, not values
+  lattice_arg,  ///< label is the argument name
   particles_gid,
   seed,
   run,

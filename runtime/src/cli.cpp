@@ -133,7 +133,7 @@ std::string usage(const std::string& program, const std::vector<StateBase::Param
       "usage: {} [--out DIR] [--format vtk|vtk-binary|hdf5|none] [--threads N] [--seed S]\n"
       "       [--end-time T] [--max-steps N] [--set NAME=VALUE ...] [--restart FILE] [--quiet]\n"
       "       [--help]\n"
-      "  --out DIR          output directory (default: {}_out)\n"
+      "  --out DIR          output directory (default: CASE_out, CASE = the case's name)\n"
       "  --format F         output format (default: the case's)\n"
       "  --threads N        OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
       "  --seed S           random seed (default: the case's)\n"
@@ -142,7 +142,7 @@ std::string usage(const std::string& program, const std::vector<StateBase::Param
       "  --set NAME=VALUE   override a param (repeatable)\n"
       "  --restart FILE     continue from an output of this case (.vtk, or .h5[:step_NNNNNN])\n"
       "  --quiet            no progress on stderr\n",
-      program, program);
+      program);
   if (params.empty()) {
     u += "params: none\n";
   } else {

@@ -70,6 +70,13 @@ class Driver {
   bool schedule_next_output();
   void maybe_backup(double step_seconds);
   void summary();
+  /// The step count at which the run stops by steps (case end or --max-steps), -1 if none.
+  std::int64_t last_step() const {
+    std::int64_t last = info_.end_steps;
+    if (opt_.max_steps && (last < 0 || s_.step + *opt_.max_steps < last))
+      last = s_.step + *opt_.max_steps;
+    return last;
+  }
   void print_profile(double wall) const;
 
   StateBase& s_;
@@ -98,6 +105,7 @@ int Driver::fail_user(const std::string& message, bool with_usage) {
 }
 
 int Driver::main(int argc, char** argv) {
+  install_signal_handlers();  // a signal during set-up stops the run before its first step
   const std::string err = cli::parse(argc, argv, opt_);
   for (const auto& [name, value] : opt_.sets) s_.overrides.push_back({name, value, false});
   h_.init();
@@ -158,7 +166,7 @@ int Driver::prepare() {
   if (auto e = out_.open(format, dir, info_.name, restarted_, sched_.out_index))
     return fail_user(e->message);
   rep_.emplace(isatty(2) != 0, opt_.quiet);
-  rep_->start(s_.t, s_.step, end_time_, info_.end_steps);
+  rep_->start(s_.t, s_.step, end_time_, last_step());
   if (!s_.check_all_finite("the initial values")) return numerical_failure(-1);
   if (!restarted_) {
     const bool scheduled = schedule_next_output();
@@ -259,11 +267,10 @@ void Driver::maybe_backup(double step_seconds) {
 }
 
 int Driver::run_loop() {
-  install_signal_handlers();
   t_start_ = s_.t;
   step_start_ = s_.step;
   wall_start_ = Clock::now();
-  rep_->start(s_.t, s_.step, end_time_, info_.end_steps);
+  rep_->start(s_.t, s_.step, end_time_, last_step());
   backup_cost_ = 0.0;
   maybe_backup(0.0);
   int rc = exit_ok;
@@ -307,10 +314,11 @@ int Driver::numerical_failure(std::int64_t failed_step) {
   }
   if (rep_) rep_->clear();
   std::string where;
+  const char* what = failed_step >= 0 ? "; the last good state is in " : "; the state is in ";
   if (out_.enabled() && sched_.last_written_step != s_.step) {
-    if (write_output() == exit_ok) where = "; the last good state is in " + out_.last();
+    if (write_output() == exit_ok) where = what + out_.last();
   } else if (out_.enabled()) {
-    where = "; the last good state is in " + out_.last();
+    where = what + out_.last();
   }
   std::fprintf(stderr, "%s: error: %s%s\n", program_.c_str(), message.c_str(), where.c_str());
   if (failed_step >= 0) summary();  // not for a failure at set-up, before the run started

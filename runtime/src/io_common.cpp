@@ -2,6 +2,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <cstdlib>
 
 #include <algorithm>
 #include <bit>
@@ -166,9 +167,20 @@ bool AtomicFile::flush() {
   return error_ == 0;
 }
 
+// Writing to a temporary and renaming it is what makes a killed process never leave a
+// truncated file; fsync only adds durability against power loss and costs ~40 ms per file,
+// so it is opt-in: NRT_FSYNC=1.
+static bool durable_writes() {
+  static const bool on = [] {
+    const char* v = std::getenv("NRT_FSYNC");
+    return v != nullptr && v[0] == '1';
+  }();
+  return on;
+}
+
 std::optional<Error> AtomicFile::commit() {
   if (fd_ < 0) return Error{fmt::format("cannot write '{}': not open", path_)};
-  if (flush() && ::fsync(fd_) != 0) error_ = errno;
+  if (flush() && durable_writes() && ::fsync(fd_) != 0) error_ = errno;
   if (::close(fd_) != 0 && error_ == 0) error_ = errno;
   fd_ = -1;
   if (error_ == 0 && ::rename(tmp_.c_str(), path_.c_str()) != 0) error_ = errno;
@@ -179,6 +191,7 @@ std::optional<Error> AtomicFile::commit() {
 }
 
 void sync_parent_directory(const std::string& path) {
+  if (!durable_writes()) return;
   const auto slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "."
                           : slash == 0               ? "/"
@@ -190,6 +203,7 @@ void sync_parent_directory(const std::string& path) {
 }
 
 int sync_file(const std::string& path) {
+  if (!durable_writes()) return 0;
   const int fd = ::open(path.c_str(), O_RDWR | O_CLOEXEC);
   if (fd < 0) return errno;
   const int rc = ::fsync(fd) == 0 ? 0 : errno;

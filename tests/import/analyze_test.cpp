@@ -73,9 +73,15 @@ void check_paper(const std::string& name) {
   EXPECT_EQ(c.diagnostics.find(": error:"), std::string::npos) << c.diagnostics;
 }
 
-TEST(ImportAnalyze, ParticleDamper) { check_paper("particle_damper"); }
-TEST(ImportAnalyze, CahnHilliardSphere) { check_paper("cahn_hilliard_sphere"); }
-TEST(ImportAnalyze, Evacuation) { check_paper("evacuation"); }
+TEST(ImportAnalyze, ParticleDamper) {
+  check_paper("particle_damper");
+}
+TEST(ImportAnalyze, CahnHilliardSphere) {
+  check_paper("cahn_hilliard_sphere");
+}
+TEST(ImportAnalyze, Evacuation) {
+  check_paper("evacuation");
+}
 
 TEST(ImportAnalyze, TranslatedExpressionsParseBackIdentically) {
   Parts p;
@@ -102,51 +108,64 @@ void check_interactions(int dim) {
   std::string upper = dim == 2 ? "10|10" : "10|10|10";
   Parts p;
   p.constants = "<kk value=\"1000\"/>";
-  p.domain = "<minimum value=\"" + cells + "\"/><maximum value=\"" + upper + "\"/>"
-             "<cell_size value=\"0.1\"/><boundary value=\"" + (dim == 2 ? "0|0" : "0|0|0") + "\"/>";
+  p.domain = "<minimum value=\"" + cells + "\"/><maximum value=\"" + upper +
+             "\"/>"
+             "<cell_size value=\"0.1\"/><boundary value=\"" +
+             (dim == 2 ? "0|0" : "0|0|0") + "\"/>";
   p.grids = "<grid><gid value=\"0\"/><gpos value=\"" + vec + "\"/><gsize value=\"" +
             (dim == 2 ? "1|1" : "1|1|1") + "\"/><gip_dist value=\"0.5\"/></grid>";
   p.fields = "<s value=\"1\"/><u value=\"" + vec + "\"/><M value=\"" + mat + "\"/><om value=\"" +
              (dim == 2 ? std::string("0") : vec) + "\"/>";
   const std::string k = ",s,s,Wp52220,0.1)";
-  p.equations =
-      "<a value=\"s=sph_S(s" + k + "+sph_X(s" + k + "+sph_I(s" + k + "+sph_L0(s" + k +
-      "+sph_L1(s,s" + k + "+sph_L2(s" + k + "+sph_D(u" + k + "+sph_D00(u" + k + "+sph_D01(u" + k +
-      "+sph_D10(u" + k + "+sph_D11(u" + k + "+neighbors(0.1)\"/>"
-      "<b value=\"u=sph_G(s" + k + "+sph_G00(s" + k + "+sph_G01(s" + k + "+sph_G10(s" + k +
-      "+sph_G11(s" + k + "+sph_A(u" + k + "+sph_T(s,s" + k + "+sph_D(M" + k + "+sph_D11(M" + k +
-      "\"/>"
-      "<c value=\"M=sph_G00(u" + k + "+sph_G11(u" + k + "+sph_I(u" + k + "\"/>"
-      "<d value=\"u=dem_l(u,om,0.01,s,s,s,s)+sfm(u,u,s,s,0.01,s,s,kk,s,s)+nbody(s,1)" +
-      (dim == 2 ? std::string("+dvm(s,0.1)") : std::string()) + "+md(1,1,0.1)\"/>"
-      "<e value=\"om=dem_a(u,om,0.01,s,s,s,s)\"/>";
+  p.equations = "<a value=\"s=sph_S(s" + k + "+sph_X(s" + k + "+sph_I(s" + k + "+sph_L0(s" + k +
+                "+sph_L1(s,s" + k + "+sph_L2(s" + k + "+sph_D(u" + k + "+sph_D00(u" + k +
+                "+sph_D01(u" + k + "+sph_D10(u" + k + "+sph_D11(u" + k +
+                "+neighbors(0.1)\"/>"
+                "<b value=\"u=sph_G(s" +
+                k + "+sph_G00(s" + k + "+sph_G01(s" + k + "+sph_G10(s" + k + "+sph_G11(s" + k +
+                "+sph_A(u" + k + "+sph_T(s,s" + k + "+sph_D(M" + k + "+sph_D11(M" + k +
+                "\"/>"
+                "<c value=\"M=sph_G00(u" +
+                k + "+sph_G11(u" + k + "+sph_I(u" + k +
+                "\"/>"
+                "<d value=\"u=dem_l(u,om,0.01,s,s,s,s)+sfm(u,u,s,s,0.01,s,s,kk,s,s)+nbody(s,1)" +
+                (dim == 2 ? std::string("+dvm(s,0.1)") : std::string()) +
+                "+md(1,1,0.1)\"/>"
+                "<e value=\"om=dem_a(u,om,0.01,s,s,s,s)\"/>";
   TempDir dir;
   Checked c = check(dir, "interactions" + std::to_string(dim), build(p));
   ASSERT_TRUE(c.imported.ok) << c.diagnostics;
   auto missing = missing_modules(c.imported.module);
-  if (!missing.empty())
-    GTEST_SKIP() << "lib/" << missing.front() << ".ntl does not exist yet";
+  if (!missing.empty()) GTEST_SKIP() << "lib/" << missing.front() << ".ntl does not exist yet";
   ASSERT_TRUE(c.parsed) << c.diagnostics << "\n" << c.imported.ntl;
   EXPECT_TRUE(c.analyzed) << c.diagnostics << "\n" << c.imported.ntl;
 }
 
-TEST(ImportAnalyze, EveryInteractionResolvesInLib2d) { check_interactions(2); }
-TEST(ImportAnalyze, EveryInteractionResolvesInLib3d) { check_interactions(3); }
+TEST(ImportAnalyze, EveryInteractionResolvesInLib2d) {
+  check_interactions(2);
+}
+TEST(ImportAnalyze, EveryInteractionResolvesInLib3d) {
+  check_interactions(3);
+}
 
 TEST(ImportAnalyze, SmallCaseOfEveryDeclarationKind) {
   Parts p;
   p.constants = "<h value=\"0.1\"/><g value=\"0|-9.81\"/>";
   p.variables = "<dt value=\"0.01\"/><T value=\"0\"/><print_interval value=\"0.5\"/>";
-  p.domain = "<minimum value=\"-4|0\"/><maximum value=\"4|8\"/><cell_size value=\"h\"/>"
-             "<boundary value=\"periodic|cutoff\"/>";
-  p.grids = "<grid><gid value=\"1\"/><gpos value=\"-0.2|0\"/><gsize value=\"0.4|0.3\"/>"
-            "<goffset value=\"0.01|0.01\"/><gip_dist value=\"0.1|0.1\"/></grid>";
+  p.domain =
+      "<minimum value=\"-4|0\"/><maximum value=\"4|8\"/><cell_size value=\"h\"/>"
+      "<boundary value=\"periodic|cutoff\"/>";
+  p.grids =
+      "<grid><gid value=\"1\"/><gpos value=\"-0.2|0\"/><gsize value=\"0.4|0.3\"/>"
+      "<goffset value=\"0.01|0.01\"/><gip_dist value=\"0.1|0.1\"/></grid>";
   p.fields = "<v value=\"0|0\"/><q value=\"gid*2\" symmetric=\"false\"/>";
-  p.equations = "<time value=\"T=T+dt\"/>"
-                "<fall value=\"v=euler(v,g,dt)\" condition=\"gt(elem(r,1,0),0.5)\"/>"
-                "<move value=\"r=euler(r,v,dt)\"/><pi value=\"print_interval=0.5\"/>";
-  p.params = "<simulated_time value=\"2\"/><print_interval value=\"0.1\"/>"
-             "<output_format value=\"BINARY\"/><confirm_on_exit value=\"0\"/>";
+  p.equations =
+      "<time value=\"T=T+dt\"/>"
+      "<fall value=\"v=euler(v,g,dt)\" condition=\"gt(elem(r,1,0),0.5)\"/>"
+      "<move value=\"r=euler(r,v,dt)\"/><pi value=\"print_interval=0.5\"/>";
+  p.params =
+      "<simulated_time value=\"2\"/><print_interval value=\"0.1\"/>"
+      "<output_format value=\"BINARY\"/><confirm_on_exit value=\"0\"/>";
   TempDir dir;
   Checked c = check(dir, "small", build(p));
   ASSERT_TRUE(c.imported.ok) << c.diagnostics;

@@ -104,7 +104,9 @@ using ::testing::Contains;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
-ImportResult import_parts(const Parts& p) { return run_import(build(p)); }
+ImportResult import_parts(const Parts& p) {
+  return run_import(build(p));
+}
 
 TEST(ImportCase, ConstantsAndVariables) {
   Parts p;
@@ -144,8 +146,9 @@ TEST(ImportCase, ConstantDtBecomesAVar) {
 TEST(ImportCase, DomainCellUnitsBecomePhysical) {
   Parts p;
   p.constants = "<cs value=\"0.1|0.2\"/>";
-  p.domain = "<minimum value=\"-10|0\"/><maximum value=\"10|2.5\"/><cell_size value=\"cs\"/>"
-             "<boundary value=\"0|symmetric\"/>";
+  p.domain =
+      "<minimum value=\"-10|0\"/><maximum value=\"10|2.5\"/><cell_size value=\"cs\"/>"
+      "<boundary value=\"0|symmetric\"/>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_THAT(r.ntl, HasSubstr("domain {\n  cell = cs\n  min = [-10 * cs.x, 0]\n"
@@ -159,8 +162,9 @@ TEST(ImportCase, DomainCellUnitsBecomePhysical) {
 
 TEST(ImportCase, DomainVectorLiteralCellAndOneBoundaryForAll) {
   Parts p;
-  p.domain = "<minimum value=\"-1|-1\"/><maximum value=\"1|1\"/><cell_size value=\"0.1|0.2\"/>"
-             "<boundary value=\"cutoff|2\"/>";
+  p.domain =
+      "<minimum value=\"-1|-1\"/><maximum value=\"1|1\"/><cell_size value=\"0.1|0.2\"/>"
+      "<boundary value=\"cutoff|2\"/>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_THAT(r.ntl, HasSubstr("  cell = [0.1, 0.2]\n  min = [-0.1, -0.2]\n  max = [0.1, 0.2]\n"
@@ -170,19 +174,22 @@ TEST(ImportCase, DomainVectorLiteralCellAndOneBoundaryForAll) {
 TEST(ImportCase, LatticeWithoutOffsetKeepsItsEntries) {
   Parts p;
   p.constants = "<P value=\"1|2\"/>";
-  p.grids = "<grid><gid value=\"3\"/><gpos value=\"P\"/><gsize value=\"2|1\"/>"
-            "<gip_dist value=\"0.5\"/></grid>";
+  p.grids =
+      "<grid><gid value=\"3\"/><gpos value=\"P\"/><gsize value=\"2|1\"/>"
+      "<gip_dist value=\"0.5\"/></grid>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
-  EXPECT_THAT(lines(r.ntl),
-              Contains("particles grid1 = lattice(origin = P, size = [2, 1], spacing = 0.5) gid = 3"));
+  EXPECT_THAT(
+      lines(r.ntl),
+      Contains("particles grid1 = lattice(origin = P, size = [2, 1], spacing = 0.5) gid = 3"));
   EXPECT_THAT(report_lines(r.report), Not(HasSubstr("grid 1")));
 }
 
 TEST(ImportCase, LatticeSpacingAdjustedAsTheOriginalDoes) {
   Parts p;  // 1/0.3: 3 cells of 1/3
-  p.grids = "<grid><gid value=\"0\"/><gpos value=\"0|0\"/><gsize value=\"1|0.6\"/>"
-            "<gip_dist value=\"0.3|0.3\"/></grid>";
+  p.grids =
+      "<grid><gid value=\"0\"/><gpos value=\"0|0\"/><gsize value=\"1|0.6\"/>"
+      "<gip_dist value=\"0.3|0.3\"/></grid>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_THAT(lines(r.ntl), Contains("particles grid1 = lattice(origin = [0, 0], size = [1, 0.6], "
@@ -197,13 +204,15 @@ TEST(ImportCase, LatticeWithOffsetReproducesTheOriginalNodes) {
   // gpos + 1, i.e. the cell centres of a 5-cell lattice of 10: size stays 10.
   // size 9, offset 1, spacing 2: floor(7/2)+1 = 4 nodes, spacing 7/3, from gpos + 7/6.
   Parts p;
-  p.grids = "<grid><gid value=\"0\"/><gpos value=\"0|0\"/><gsize value=\"10|9\"/>"
-            "<goffset value=\"1|1\"/><gip_dist value=\"2|2\"/></grid>";
+  p.grids =
+      "<grid><gid value=\"0\"/><gpos value=\"0|0\"/><gsize value=\"10|9\"/>"
+      "<goffset value=\"1|1\"/><gip_dist value=\"2|2\"/></grid>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
-  EXPECT_THAT(lines(r.ntl),
-              Contains("particles grid1 = lattice(origin = [0, 0], size = [10, 4 * 2.3333333333333335], "
-                       "spacing = [2, 2.3333333333333335]) gid = 0"));
+  EXPECT_THAT(
+      lines(r.ntl),
+      Contains("particles grid1 = lattice(origin = [0, 0], size = [10, 4 * 2.3333333333333335], "
+               "spacing = [2, 2.3333333333333335]) gid = 0"));
   EXPECT_THAT(report_lines(r.report),
               HasSubstr("9: grid 1 (gid 0): <goffset> `1|1`: the original shrinks each span by "
                         "2·offset and places n+1 nodes from gpos + d/2 (the offset does not shift "
@@ -239,8 +248,9 @@ TEST(ImportCase, PointFileRelativeToTheXml) {
   std::filesystem::create_directory(dir.path() / "data");
   write_file(dir.path() / "data/walls.xyz", "# x y z\n0 0 0\n1 2 0\n\n");
   Parts p;
-  p.grids = "<grid><gid value=\"2\"/><file value=\"data/walls.xyz\"/><gpos value=\"0|0\"/></grid>"
-            "<grid><gid value=\"1\"/><file value=\" data/walls.xyz \"/></grid>";
+  p.grids =
+      "<grid><gid value=\"2\"/><file value=\"data/walls.xyz\"/><gpos value=\"0|0\"/></grid>"
+      "<grid><gid value=\"1\"/><file value=\" data/walls.xyz \"/></grid>";
   ImportResult r = run_import(build(p), (dir.path() / "case.xml").string());
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_THAT(lines(r.ntl), Contains("particles walls = file(\"data/walls.xyz\") gid = 2"));
@@ -252,8 +262,9 @@ TEST(ImportCase, PointFileRelativeToTheXml) {
 
 TEST(ImportCase, FieldsShapesAndSymmetry) {
   Parts p;
-  p.fields = "<a value=\"0|0\"/><b value=\"gid\" symmetric=\"true\"/>"
-             "<c value=\"1;0|0;1\" symmetric=\"false\"/><d value=\"a\"/><e value=\"elem(r,0,0)\"/>";
+  p.fields =
+      "<a value=\"0|0\"/><b value=\"gid\" symmetric=\"true\"/>"
+      "<c value=\"1;0|0;1\" symmetric=\"false\"/><d value=\"a\"/><e value=\"elem(r,0,0)\"/>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_THAT(body(r.ntl), HasSubstr("field a : vector = [0, 0]\n"
@@ -266,9 +277,10 @@ TEST(ImportCase, FieldsShapesAndSymmetry) {
 TEST(ImportCase, EquationsConditionsAndNames) {
   Parts p;
   p.fields = "<s value=\"0\"/>";
-  p.equations = "<one value=\"s=1\" condition=\"1\"/><two value=\" s = s+1 \" condition=\"gid\"/>"
-                "<wp-3 value=\"s=2\" condition=\"eq(gid,1)\"/><two value=\"s=9\"/>"
-                "<step value=\"s=3\"/>";
+  p.equations =
+      "<one value=\"s=1\" condition=\"1\"/><two value=\" s = s+1 \" condition=\"gid\"/>"
+      "<wp-3 value=\"s=2\" condition=\"eq(gid,1)\"/><two value=\"s=9\"/>"
+      "<step value=\"s=3\"/>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_THAT(body(r.ntl), HasSubstr("step {\n"
@@ -303,11 +315,13 @@ TEST(ImportCase, TimeVariableIsKeptAndReported) {
 TEST(ImportCase, ParameterSpace) {
   Parts p;
   p.constants = "<T_end value=\"3\"/>";
-  p.params = "<simulated_time value=\"T_end*2\"/><print_interval value=\"T_end/10\"/>"
-             "<confirm_on_exit value=\"true\"/><file_start value=\"5\"/>";
+  p.params =
+      "<simulated_time value=\"T_end*2\"/><print_interval value=\"T_end/10\"/>"
+      "<confirm_on_exit value=\"true\"/><file_start value=\"5\"/>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
-  EXPECT_THAT(body(r.ntl), HasSubstr("run until t >= T_end * 2\n\noutput every T_end / 10 as vtk\n"));
+  EXPECT_THAT(body(r.ntl),
+              HasSubstr("run until t >= T_end * 2\n\noutput every T_end / 10 as vtk\n"));
   std::string rep = report_lines(r.report);
   EXPECT_THAT(rep, HasSubstr("16: no <output_format>: writing ASCII VTK (`as vtk`)\n"));
   EXPECT_THAT(rep, HasSubstr("16: <file_start> 5 ignored: .ntl output numbering always starts at "
@@ -374,18 +388,19 @@ TEST(ImportCase, ReportBlockIsTheFirstItemsComment) {
   ASSERT_EQ(c.size(), 2 + r.report.entries.size());
   EXPECT_EQ(c[0], "Imported from case.xml (Nauticle XML, 2017 form) by nautc import.");
   EXPECT_EQ(c[1], "Import report:");
-  EXPECT_EQ(c[2], "  line " + std::to_string(r.report.entries[0].line) + ": " +
-                      r.report.entries[0].text);
+  EXPECT_EQ(c[2],
+            "  line " + std::to_string(r.report.entries[0].line) + ": " + r.report.entries[0].text);
   EXPECT_TRUE(std::holds_alternative<ast::Dimensions>(r.module.items.front().node));
 }
 
 TEST(ImportCase, BugsOfTheOriginalAreReported) {
   Parts p;
   p.fields = "<s value=\"0\"/><u value=\"0|0\"/>";
-  p.equations = "<a value=\"s=if(gte(s,1),fmax(s)+fmin(s),0)\"/>"
-                "<b value=\"s=sph_L1(s,s,1,1,We21020,0.1)\"/>"
-                "<c value=\"u=sph_G(s,1,1,Wp22220,0.1)+sph_A(u,1,1,Wp22220,0.1)\"/>"
-                "<d value=\"s=sph_X(s,1,1,Wp22220,0.1)\"/>";
+  p.equations =
+      "<a value=\"s=if(gte(s,1),fmax(s)+fmin(s),0)\"/>"
+      "<b value=\"s=sph_L1(s,s,1,1,We21020,0.1)\"/>"
+      "<c value=\"u=sph_G(s,1,1,Wp22220,0.1)+sph_A(u,1,1,Wp22220,0.1)\"/>"
+      "<d value=\"s=sph_X(s,1,1,Wp22220,0.1)\"/>";
   ImportResult r = import_parts(p);
   ASSERT_TRUE(r.ok) << r.diagnostics;
   std::string rep = report_lines(r.report);

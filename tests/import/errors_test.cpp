@@ -13,7 +13,9 @@ std::string errors_of(const std::string& xml, const std::string& path = "case.xm
   EXPECT_TRUE(r.module.items.empty());
   return r.diagnostics;
 }
-std::string first_error(const Parts& p) { return first_line(errors_of(build(p))); }
+std::string first_error(const Parts& p) {
+  return first_line(errors_of(build(p)));
+}
 
 TEST(ImportErrors, MalformedXmlGivesPugixmlsPosition) {
   EXPECT_EQ(errors_of("<simulation>\n  <case>\n  </simulation>\n"),
@@ -22,7 +24,8 @@ TEST(ImportErrors, MalformedXmlGivesPugixmlsPosition) {
             "      ^\n");
   EXPECT_EQ(first_line(errors_of("<simulation>\n<case><a value=\"1/></case>\n")),
             "case.xml:2:17: error: malformed XML: error parsing element attribute");
-  EXPECT_EQ(first_line(errors_of("")), "case.xml:1:1: error: malformed XML: no document element found");
+  EXPECT_EQ(first_line(errors_of("")),
+            "case.xml:1:1: error: malformed XML: no document element found");
 }
 
 TEST(ImportErrors, WrongRootAndUnknownTags) {
@@ -70,30 +73,48 @@ TEST(ImportErrors, AttributesAndContent) {
 
 TEST(ImportErrors, NumbersWhereNumbersAreRequired) {
   Parts p;
-  p.domain = "<minimum value=\"abc|0\"/><maximum value=\"1|1\"/><cell_size value=\"0.1\"/>"
-             "<boundary value=\"0|0\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:8:25: error: <minimum> must be a constant number: unknown "
-                            "name `abc`");
+  p.domain =
+      "<minimum value=\"abc|0\"/><maximum value=\"1|1\"/><cell_size value=\"0.1\"/>"
+      "<boundary value=\"0|0\"/>";
+  EXPECT_EQ(first_error(p),
+            "case.xml:8:25: error: <minimum> must be a constant number: unknown "
+            "name `abc`");
   p = Parts{};
   p.fields = "<f value=\"1\"/>";
   p.grids = "<grid><gid value=\"f\"/><file value=\"x.xyz\"/></grid>";
-  EXPECT_EQ(first_error(p), "case.xml:9:19: error: <gid> must be a constant number: the field `f` "
-                            "has no single value");
+  EXPECT_EQ(first_error(p),
+            "case.xml:9:19: error: <gid> must be a constant number: the field `f` "
+            "has no single value");
   p.grids = "<grid><gid value=\"1.5\"/><file value=\"x.xyz\"/></grid>";
   EXPECT_EQ(first_error(p), "case.xml:9:19: error: <gid> must be a whole number");
   p = Parts{};
-  p.params = "<simulated_time value=\"1\"/><print_interval value=\"1\"/>"
-             "<output_format value=\"TEXT\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:16:94: error: <output_format> must be a constant number: "
-                            "unknown name `TEXT`");
-  p.params = "<simulated_time value=\"1\"/><print_interval value=\"1\"/>"
-             "<output_format value=\"2\"/>";
+  p.params =
+      "<simulated_time value=\"1\"/><print_interval value=\"1\"/>"
+      "<output_format value=\"TEXT\"/>";
+  EXPECT_EQ(first_error(p),
+            "case.xml:16:94: error: <output_format> must be a constant number: "
+            "unknown name `TEXT`");
+  p.params =
+      "<simulated_time value=\"1\"/><print_interval value=\"1\"/>"
+      "<output_format value=\"2\"/>";
   EXPECT_EQ(first_error(p), "case.xml:16:94: error: <output_format> must be ASCII or BINARY");
   p = Parts{};
-  p.domain = "<minimum value=\"-1|-1\"/><maximum value=\"1|1\"/><cell_size value=\"0.1\"/>"
-             "<boundary value=\"0|3\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:8:96: error: <boundary> values are periodic (0), symmetric "
-                            "(1) or cutoff (2), not 3");
+  p.domain =
+      "<minimum value=\"-1|-1\"/><maximum value=\"1|1\"/><cell_size value=\"0.1\"/>"
+      "<boundary value=\"0|3\"/>";
+  EXPECT_EQ(first_error(p),
+            "case.xml:8:96: error: <boundary> values are periodic (0), symmetric "
+            "(1) or cutoff (2), not 3");
+}
+
+TEST(ImportErrors, OneDimensionalCasesAreRefused) {
+  Parts p;
+  p.domain = "<minimum value=\"-10\"/><maximum value=\"10\"/><cell_size value=\"0.1\"/>"
+             "<boundary value=\"0\"/>";
+  EXPECT_EQ(first_error(p),
+            "case.xml:8:25: error: a 1-dimensional case: the importer translates 2- and "
+            "3-dimensional cases only (in the original a 1-D position is a 1×1 tensor, "
+            "indistinguishable from a scalar)");
 }
 
 TEST(ImportErrors, MissingRequiredEntries) {
@@ -127,8 +148,9 @@ TEST(ImportErrors, PointFiles) {
                 (dir.path() / "people.xyz").string() + "`)");
   write_file(dir.path() / "people.xyz", "0 0\n1\n");
   EXPECT_EQ(first_line(errors_of(build(p), path)),
-            path + ":9:36: error: point file `people.xyz`, line 2: expected at least 2 numbers, "
-                   "found 1");
+            path +
+                ":9:36: error: point file `people.xyz`, line 2: expected at least 2 numbers, "
+                "found 1");
   write_file(dir.path() / "people.xyz", "# nothing\n\n");
   EXPECT_EQ(first_line(errors_of(build(p), path)),
             path + ":9:36: error: point file `people.xyz` has no points");
@@ -149,29 +171,34 @@ TEST(ImportErrors, Equations) {
   p.equations = "<e value=\"gid=2\"/>";
   EXPECT_EQ(first_error(p), "case.xml:14:11: error: cannot assign the built-in `gid`");
   p.equations = "<e value=\"s=r\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:14:13: error: cannot assign a vector to `s`, which is a "
-                            "scalar");
+  EXPECT_EQ(first_error(p),
+            "case.xml:14:13: error: cannot assign a vector to `s`, which is a "
+            "scalar");
   p.equations = "<e value=\"s=1\" condition=\"gt(s,0)|1\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:14:34: error: `|` builds a tensor only at the top level of "
-                            "a value, not in an equation or a condition (use e_i, e_j, e_k or a "
-                            "constant)");
+  EXPECT_EQ(first_error(p),
+            "case.xml:14:34: error: `|` builds a tensor only at the top level of "
+            "a value, not in an equation or a condition (use e_i, e_j, e_k or a "
+            "constant)");
 }
 
 TEST(ImportErrors, DeclarationOrderAndBuiltins) {
   Parts p;
   p.constants = "<a value=\"b\"/><b value=\"1\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:5:11: error: `b` is used before it is declared (the "
-                            "original reads <constants>, <variables>, <particle_system>, <fields> "
-                            "in this order)");
+  EXPECT_EQ(first_error(p),
+            "case.xml:5:11: error: `b` is used before it is declared (the "
+            "original reads <constants>, <variables>, <particle_system>, <fields> "
+            "in this order)");
   p.constants = "<a value=\"gid\"/>";
   EXPECT_EQ(first_error(p), "case.xml:5:11: error: `gid` is not available in <constants>");
   p.constants = "<pi value=\"3\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:5:2: error: `pi` is a built-in name of the original format; "
-                            "it cannot be declared");
+  EXPECT_EQ(first_error(p),
+            "case.xml:5:2: error: `pi` is a built-in name of the original format; "
+            "it cannot be declared");
   p.constants = "<a value=\"a+1\"/>";
-  EXPECT_EQ(first_error(p), "case.xml:5:11: error: `a` is used before it is declared (the "
-                            "original reads <constants>, <variables>, <particle_system>, <fields> "
-                            "in this order)");
+  EXPECT_EQ(first_error(p),
+            "case.xml:5:11: error: `a` is used before it is declared (the "
+            "original reads <constants>, <variables>, <particle_system>, <fields> "
+            "in this order)");
 }
 
 TEST(ImportErrors, EveryErrorIsReportedNotOnlyTheFirst) {
@@ -192,9 +219,10 @@ TEST(ImportErrors, EveryErrorIsReportedNotOnlyTheFirst) {
 
 TEST(ImportErrors, HostileNamesNeverReachTheOutputUnchecked) {
   Parts p;
-  p.constants = "<class value=\"1\"/><main value=\"2\"/><a-b value=\"3\"/>"
-                "<sum value=\"4\"/><t value=\"5\"/><__x value=\"6\"/><e_x value=\"7\"/>"
-                "<a_b value=\"8\"/>";
+  p.constants =
+      "<class value=\"1\"/><main value=\"2\"/><a-b value=\"3\"/>"
+      "<sum value=\"4\"/><t value=\"5\"/><__x value=\"6\"/><e_x value=\"7\"/>"
+      "<a_b value=\"8\"/>";
   p.fields = "<x-y value=\"class+main+sum+t+__x+e_x+a_b\"/>";
   p.equations = "<int value=\"x-y=1\"/>";
   ImportResult lhs = run_import(build(p));
@@ -202,9 +230,10 @@ TEST(ImportErrors, HostileNamesNeverReachTheOutputUnchecked) {
   ASSERT_TRUE(lhs.ok) << lhs.diagnostics;
   EXPECT_THAT(lines(lhs.ntl), ::testing::Contains("  int: x_y = 1"));
   p.equations = "<int value=\"a.c=1\"/>";
-  p.constants = "<class value=\"1\"/><main value=\"2\"/><a-b value=\"3\"/>"
-                "<sum value=\"4\"/><t value=\"5\"/><__x value=\"6\"/><e_x value=\"7\"/>"
-                "<a_b value=\"8\"/>";
+  p.constants =
+      "<class value=\"1\"/><main value=\"2\"/><a-b value=\"3\"/>"
+      "<sum value=\"4\"/><t value=\"5\"/><__x value=\"6\"/><e_x value=\"7\"/>"
+      "<a_b value=\"8\"/>";
   p.variables = "<a.c value=\"1\"/>";
   ImportResult r = run_import(build(p));
   ASSERT_TRUE(r.ok) << r.diagnostics;
@@ -243,6 +272,23 @@ TEST(ImportErrors, HostileNamesNeverReachTheOutputUnchecked) {
                                  "<#include value=\"1\"/></constants></workspace></case>"
                                  "</simulation>")),
             "case.xml:2:2: error: malformed XML: could not determine tag type");
+  // Nothing from the XML can end a `//` comment of the output early.
+  Parts inject;
+  inject.variables = "<T value=\"0\"/><!-- a\xE2\x80\xA8step { } \x0c b -->";
+  inject.equations = "<time value=\"T=T+&#13;dt\"/>";
+  ImportResult ir = run_import(build(inject));
+  ASSERT_TRUE(ir.ok) << ir.diagnostics;
+  for (const std::string& line : lines(ir.ntl))
+    EXPECT_TRUE(line.empty() || line.starts_with("//") || line.find("step {") == std::string::npos ||
+                line == "step {")
+        << line;
+  EXPECT_EQ(ir.ntl.find('\r'), std::string::npos);
+  EXPECT_EQ(ir.ntl.find('\x0c'), std::string::npos);
+  EXPECT_EQ(ir.ntl.find("\xE2\x80\xA8"), std::string::npos);
+  EXPECT_THAT(ir.ntl, ::testing::HasSubstr("// a step { }   b\n"));
+  Parts path;
+  path.grids = "<grid><gid value=\"0\"/><file value=\"a&#10;b.xyz\"/></grid>";
+  EXPECT_EQ(first_error(path), "case.xml:9:36: error: the file name contains a control character");
   Parts hash;
   hash.constants = "<x value=\"#include &lt;cstdlib&gt;\"/>";
   EXPECT_EQ(first_error(hash), "case.xml:5:11: error: unexpected character `#` in an expression");

@@ -10,8 +10,8 @@ const std::string fields2d =
 
 /// The printed right-hand side of the single equation `s=EXPR` (or `LHS=EXPR`).
 std::string equation(const std::string& rhs, const std::string& lhs = "s") {
-  ImportResult r = run_import(wrap2d("<k value=\"2\"/>\n", fields2d,
-                                     "<e value=\"" + lhs + "=" + rhs + "\"/>\n"));
+  ImportResult r = run_import(
+      wrap2d("<k value=\"2\"/>\n", fields2d, "<e value=\"" + lhs + "=" + rhs + "\"/>\n"));
   if (!r.ok) return "ERROR " + first_line(r.diagnostics);
   std::size_t b = r.ntl.find("  e: ");
   return r.ntl.substr(b + 5 + lhs.size() + 3, r.ntl.find('\n', b) - b - 8 - lhs.size());
@@ -136,15 +136,32 @@ TEST(ImportExpr, InteractionsMapToLibraryModules) {
   EXPECT_EQ(equation("nbody(s,1)", "u"), "gravity.nbody(s, 1)");
   EXPECT_EQ(equation("dvm(s,0.1)", "u"), "dvm.dvm(s, 0.1)");
   EXPECT_EQ(equation("md(1,1,0.1)", "u"), "md.md(1, 1, 0.1)");
+  EXPECT_EQ(equation("dvm(s,0.1)", "u").substr(0, 5), "dvm.d");
   EXPECT_EQ(equation("sph_S(s,1,1,s,0.1)"),
             "ERROR case.xml:21:25: error: the kernel argument of `sph_s` must be a kernel name "
             "(Wp22210 … Wp52230, We21010 … We21030) or its index 0–11");
 }
 
+TEST(ImportExpr, InteractionsLibImplementsFor2dOnly) {
+  Parts p;
+  p.domain =
+      "<minimum value=\"-1|-1|-1\"/><maximum value=\"1|1|1\"/><cell_size value=\"0.5\"/>"
+      "<boundary value=\"0|0|0\"/>";
+  p.grids =
+      "<grid><gid value=\"0\"/><gpos value=\"0|0|0\"/><gsize value=\"1|1|1\"/>"
+      "<gip_dist value=\"0.5\"/></grid>";
+  p.fields = "<w value=\"0|0|0\"/>";
+  p.equations = "<e value=\"w=dvm(w,0.1)+e.k\"/>";
+  ImportResult r = run_import(build(p));
+  EXPECT_EQ(first_line(r.diagnostics),
+            "case.xml:14:13: error: `dvm` is implemented (lib/dvm.ntl) for 2-dimensional cases "
+            "only");
+}
+
 TEST(ImportExpr, UseStatementsFollowTheInteractionsUsed) {
-  ImportResult r = run_import(
-      wrap2d("", fields2d, "<a value=\"u=sfm(u,u,s,s,s,s,s,s,s,s)+dvm(s,1)\"/>\n"
-                           "<b value=\"s=sph.L0(s,1,1,Wp32220,0.1)\"/>\n"));
+  ImportResult r = run_import(wrap2d("", fields2d,
+                                     "<a value=\"u=sfm(u,u,s,s,s,s,s,s,s,s)+dvm(s,1)\"/>\n"
+                                     "<b value=\"s=sph.L0(s,1,1,Wp32220,0.1)\"/>\n"));
   ASSERT_TRUE(r.ok) << r.diagnostics;
   EXPECT_NE(body(r.ntl).find("dimensions 2\n\nuse sfm\nuse dvm\nuse sph\n"), std::string::npos)
       << r.ntl;
@@ -198,17 +215,32 @@ TEST(ImportExpr, ArgumentCountsAreChecked) {
             "ERROR case.xml:21:13: error: `sph_L0` takes 5 arguments, but 4 are given");
 }
 
+TEST(ImportExpr, DeepInputIsRejectedNotOverflowed) {
+  std::string sum = "s", parens = "s", neg = "s", pow = "s";
+  for (int k = 0; k < 100000; ++k) sum += "+1";
+  for (int k = 0; k < 1000; ++k) parens = "(" + parens + ")", neg = "-" + neg;
+  for (int k = 0; k < 5000; ++k) pow += "^s";
+  for (const std::string& e : {sum, parens, neg, pow})
+    EXPECT_THAT(equation(e), ::testing::HasSubstr("error: expression nested too deeply"))
+        << e.substr(0, 20);
+  std::string ok = "s";
+  for (int k = 0; k < 150; ++k) ok += "+1";
+  EXPECT_EQ(equation(ok).substr(0, 9), "s + 1 + 1");
+}
+
 TEST(ImportExpr, SyntaxErrorsPointIntoTheValue) {
   EXPECT_EQ(equation("(s+1"), "ERROR case.xml:21:13: error: unbalanced `(`: missing `)`");
   EXPECT_EQ(equation("s+1)"), "ERROR case.xml:21:16: error: unbalanced `)`");
-  EXPECT_EQ(equation("s+"), "ERROR case.xml:21:15: error: expected an expression at the end of "
-                            "the value");
+  EXPECT_EQ(equation("s+"),
+            "ERROR case.xml:21:15: error: expected an expression at the end of "
+            "the value");
   EXPECT_EQ(equation("s 1"), "ERROR case.xml:21:15: error: unexpected `1`: expected an operator");
   EXPECT_EQ(equation("s#1"),
             "ERROR case.xml:21:14: error: unexpected character `#` in an expression");
   EXPECT_EQ(equation("2R"), "ERROR case.xml:21:13: error: malformed number `2R`");
-  EXPECT_EQ(equation("1e"), "ERROR case.xml:21:13: error: malformed number `1e`: expected "
-                            "exponent digits");
+  EXPECT_EQ(equation("1e"),
+            "ERROR case.xml:21:13: error: malformed number `1e`: expected "
+            "exponent digits");
   EXPECT_EQ(equation("s&lt;1"),
             "ERROR case.xml:21:14: error: unexpected character `<` in an expression");
 }

@@ -43,7 +43,9 @@ inline std::string report_lines(const ImportReport& report) {
 }
 
 /// The first line of the rendered diagnostics.
-inline std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+inline std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
 
 /// The printed module without its leading comment block (the import report).
 inline std::string body(const std::string& ntl) {
@@ -117,18 +119,12 @@ struct Parts {
 /// With single-line parts, the entries of <constants> are on line 5, <variables> 6, <domain> 8,
 /// the grids 9, <fields> 11, <equations> 14, <parameter_space> 16.
 inline std::string build(const Parts& p) {
-  return "<simulation>" + p.before_case + "\n<case>\n<workspace>\n" +
-         "<constants>\n" + p.constants + "</constants>\n" +
-         "<variables>" + p.variables + "</variables>\n" +
-         "<particle_system>\n" +
-         "<domain>" + p.domain + "</domain>\n" + p.grids + "\n" +
-         "</particle_system>\n" +
-         "<fields>" + p.fields + "</fields>\n" +
-         "</workspace>\n" +
-         "<equations>\n" + p.equations + "</equations>\n" +
-         "</case>\n" +
-         "<parameter_space>" + p.params + "</parameter_space>\n" +
-         "</simulation>\n";
+  return "<simulation>" + p.before_case + "\n<case>\n<workspace>\n" + "<constants>\n" +
+         p.constants + "</constants>\n" + "<variables>" + p.variables + "</variables>\n" +
+         "<particle_system>\n" + "<domain>" + p.domain + "</domain>\n" + p.grids + "\n" +
+         "</particle_system>\n" + "<fields>" + p.fields + "</fields>\n" + "</workspace>\n" +
+         "<equations>\n" + p.equations + "</equations>\n" + "</case>\n" + "<parameter_space>" +
+         p.params + "</parameter_space>\n" + "</simulation>\n";
 }
 
 /// The lines of a text.

@@ -40,18 +40,24 @@ TEST(ImportPaper, ParticleDamper) {
   TempDir dir;
   ImportResult r = import_paper(dir, "particle_damper");
   ASSERT_TRUE(r.ok) << r.diagnostics;
-  EXPECT_EQ(report_lines(r.report),
-            std::string("6: ") + stof_note + "\n28: " + cells_note +
-                "\n30: the original (X) wrapped particles leaving the box periodically through "
-                "every boundary; .ntl reflects them at symmetric boundaries and removes them at "
-                "cut-off ones\n"
-                "36: grid 1 (gid 0): <goffset> `R|R|R`: the original shrinks each span by 2·offset "
-                "and places n+1 nodes from gpos + d/2 (the offset does not shift them): 9 × 9 × 7 "
-                "nodes; imported as the lattice with exactly these nodes\n"
-                "42: " + rand_note + "\n"
-                "47: variable `T` counts time (`T=T+dt`): kept as an ordinary var; .ntl has the "
-                "built-in time `t`\n"
-                "59: " + confirm_note + "\n");
+  EXPECT_EQ(
+      report_lines(r.report),
+      std::string("6: ") + stof_note + "\n28: " + cells_note +
+          "\n30: the original (X) wrapped particles leaving the box periodically through "
+          "every boundary; .ntl reflects them at symmetric boundaries and removes them at "
+          "cut-off ones\n"
+          "36: grid 1 (gid 0): <goffset> `R|R|R`: the original shrinks each span by 2·offset "
+          "and places n+1 nodes from gpos + d/2 (the offset does not shift them): 9 × 9 × 7 "
+          "nodes; imported as the lattice with exactly these nodes\n"
+          "42: " +
+          rand_note +
+          "\n"
+          "47: variable `T` counts time (`T=T+dt`): kept as an ordinary var; .ntl has the "
+          "built-in time `t`\n"
+          "48: dem_l/dem_a: the original multiplied the friction by −F_n even when the normal "
+          "force turned attractive (reversing friction); lib/dem.ntl clips it at zero\n"
+          "59: " +
+          confirm_note + "\n");
   EXPECT_EQ(body(r.ntl),
             "dimensions 3\n"
             "\n"
@@ -83,7 +89,8 @@ TEST(ImportPaper, ParticleDamper) {
             "}\n"
             "\n"
             "// Spheres initial positions\n"
-            "particles grid1 = lattice(origin = [-9 * R, -9 * R, -L / 2], size = [18 * R, 18 * R, 14 * R], spacing = 2 * R) gid = 0\n"
+            "particles grid1 = lattice(origin = [-9 * R, -9 * R, -L / 2], size = [18 * R, 18 * R, "
+            "14 * R], spacing = 2 * R) gid = 0\n"
             "\n"
             "field a : vector = [0, 0, 0]\n"
             "field v : vector = [rand(-0.2, 0.2), rand(-0.2, 0.2), rand(-0.2, 0.2)]\n"
@@ -114,7 +121,8 @@ TEST(ImportPaper, CahnHilliardSphere) {
                 ".ntl has the built-in time `t`\n"
                 "50: the workspace variable `print_interval` (line 19) overrides <print_interval> "
                 "`0.001` (as in the original): imported as `output every print_interval`\n"
-                "51: " + confirm_note + "\n");
+                "51: " +
+                confirm_note + "\n");
   auto l = lines(r.ntl);
   EXPECT_THAT(l, Contains("use sph"));
   EXPECT_THAT(l, Contains("  min = [-15 * csize, -15 * csize, -15 * csize]"));
@@ -148,7 +156,8 @@ TEST(ImportPaper, EvacuationWithItsThreeErrataCorrected) {
                 "75: equation `acceleration`: `v=sfm(...)` overwrote `v` with the acceleration sfm "
                 "returns, while `a`, which the next integration `v=euler(v,a,dt)` reads, was never "
                 "set; imported as `a = sfm.sfm(...)` (the paper's erratum)\n"
-                "83: " + confirm_note + "\n");
+                "83: " +
+                confirm_note + "\n");
   auto l = lines(r.ntl);
   EXPECT_THAT(l, Contains("dimensions 2"));
   EXPECT_THAT(l, Contains("  min = [-40 * c_s, -40 * c_s]"));

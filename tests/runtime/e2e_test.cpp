@@ -49,6 +49,7 @@ pid_t spawn(const fs::path& dir, const std::string& exe, const std::vector<std::
   const pid_t pid = fork();
   if (pid == 0) {
     if (chdir(dir.c_str()) != 0) _exit(99);
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 0);  // the test machine is shared: no spinning threads
     FILE* o = freopen("stdout.txt", "w", stdout);
     FILE* e = freopen("stderr.txt", "w", stderr);
     if (!o || !e) _exit(98);
@@ -357,7 +358,10 @@ TEST(E2E, NanExitsTwoNamingEquationFieldParticleAndWritesTheLastGoodState) {
 TEST(E2E, SigintFinishesTheStepWritesTheStateAndExits130) {
   const fs::path d = workdir("sigint");
   const pid_t pid = spawn(d, hand_case, {"--quiet", "--end-time", "1000"});
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // Once the run is under way (its first output exists), interrupt it.
+  for (int k = 0; k < 200 && !fs::exists(d / "hand_case_out" / "step_000000.vtk"); ++k)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   kill(pid, SIGINT);
   const Result r = finish(d, pid);
   EXPECT_EQ(r.code, 130) << r.err;

@@ -156,8 +156,8 @@ std::string compile_case(const std::string& name) {
   return built[name] = exe.string();
 }
 
-Run run_case(const std::string& name, const std::string& args) {
-  Run run;
+CaseRun run_case(const std::string& name, const std::string& args) {
+  CaseRun run;
   const std::string exe = compile_case(name);
   if (exe.empty()) return run;
   static int serial = 0;
@@ -187,7 +187,7 @@ Run run_case(const std::string& name, const std::string& args) {
   return run;
 }
 
-Snapshot Run::at(std::size_t k) const {
+Snapshot CaseRun::at(std::size_t k) const {
   if (k >= outputs.size()) {
     ADD_FAILURE() << "no output " << k << " (there are " << outputs.size() << ")";
     return {};
@@ -198,6 +198,6 @@ Snapshot Run::at(std::size_t k) const {
   return s;
 }
 
-Snapshot Run::last() const { return outputs.empty() ? at(0) : at(outputs.size() - 1); }
+Snapshot CaseRun::last() const { return outputs.empty() ? at(0) : at(outputs.size() - 1); }
 
 }  // namespace naut::schemes

@@ -36,7 +36,7 @@ struct Snapshot {
 Snapshot read_vtk(const std::filesystem::path& file, std::string& error);
 
 /// The result of a run: its output files in step order (empty on failure) and the log.
-struct Run {
+struct CaseRun {
   bool ok = false;
   std::string log;
   std::vector<std::filesystem::path> outputs;
@@ -49,7 +49,7 @@ struct Run {
 std::string compile_case(const std::string& name);
 
 /// Compiles (once) and runs a case: `./EXE --out TMP --format vtk --quiet ARGS`.
-Run run_case(const std::string& name, const std::string& args = "");
+CaseRun run_case(const std::string& name, const std::string& args = "");
 
 /// Runs a shell command, capturing stdout and stderr; returns its exit status.
 int shell(const std::string& command, std::string& output);

@@ -89,7 +89,7 @@ struct Checker {
 int mat_index(int row, int col, int comps) { return comps == 9 ? 3 * row + col : 2 * row + col; }
 
 TEST(Sph, EveryOperatorMatchesADirectSum) {
-  Run run = run_case("sph_ops");
+  CaseRun run = run_case("sph_ops");
   ASSERT_TRUE(run.ok);
   const Snapshot s = run.last();
   const Cloud c = cloud_of(s);
@@ -190,7 +190,7 @@ struct Errors {
 };
 
 Errors sine_errors(int n, double jit) {
-  Run run = run_case("sph_sine", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
+  CaseRun run = run_case("sph_sine", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
   Errors e;
   if (!run.ok) return e;
   const Snapshot s = run.last();
@@ -207,7 +207,7 @@ Errors sine_errors(int n, double jit) {
 }
 
 Errors poly_errors(int n, double jit) {
-  Run run = run_case("sph_poly", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
+  CaseRun run = run_case("sph_poly", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
   Errors e;
   if (!run.ok) return e;
   const Snapshot s = run.last();

@@ -147,7 +147,7 @@ class Declarer {
     s.decl = name.range;
     const int k = ctx_.add_symbol(std::move(s), m_, order_++);
     ctx_.scopes[static_cast<std::size_t>(m_)].names[name.name] = {EntityKind::symbol, k,
-                                                                   name.range};
+                                                                  name.range};
     if (is_dt) ctx_.builtins["dt"] = k;
   }
 

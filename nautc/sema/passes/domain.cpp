@@ -12,8 +12,9 @@ namespace naut::sema {
 
 namespace {
 
-const char* axis_name(int k) { return k == 0 ? "x" : k == 1 ? "y" : "z"; }
-
+const char* axis_name(int k) {
+  return k == 0 ? "x" : k == 1 ? "y" : "z";
+}
 
 bool check_shape(Context& ctx, const ast::DomainEntry& e, bool scalar_ok) {
   const Type t = e.value->type;
@@ -22,8 +23,8 @@ bool check_shape(Context& ctx, const ast::DomainEntry& e, bool scalar_ok) {
   if (t.shape == Shape::scalar && scalar_ok) return true;
   const std::string d = std::to_string(ctx.dim);
   ctx.error(e.value->range, "the domain's '" + e.key.name + "' must be " +
-                                (scalar_ok && ctx.dim > 1 ? "a scalar or " : "") + "a vector of " + d +
-                                " components in a " + d + "-D case, not " + a_shape(t));
+                                (scalar_ok && ctx.dim > 1 ? "a scalar or " : "") + "a vector of " +
+                                d + " components in a " + d + "-D case, not " + a_shape(t));
   return false;
 }
 
@@ -51,7 +52,10 @@ void check_boundary(Context& ctx, const ast::Expr& e) {
 }
 
 void check_box(Context& ctx, const std::map<std::string, const ast::DomainEntry*>& entries) {
-  auto get = [&](const char* k) { auto it = entries.find(k); return it == entries.end() ? nullptr : it->second; };
+  auto get = [&](const char* k) {
+    auto it = entries.find(k);
+    return it == entries.end() ? nullptr : it->second;
+  };
   const ast::DomainEntry *cell = get("cell"), *lo = get("min"), *hi = get("max");
   const bool cell_ok = cell && check_shape(ctx, *cell, true);
   const bool lo_ok = lo && check_shape(ctx, *lo, ctx.dim == 1);
@@ -94,7 +98,8 @@ void check_domain(Context& ctx) {
   for (const auto& e : d->entries) {
     if (!e.value) continue;
     if (std::find(keys.begin(), keys.end(), e.key.name) == keys.end()) {
-      ctx.error(e.key.range, "unknown domain entry '" + e.key.name + "'" + did_you_mean(e.key.name, keys) +
+      ctx.error(e.key.range, "unknown domain entry '" + e.key.name + "'" +
+                                 did_you_mean(e.key.name, keys) +
                                  " (the entries are cell, min, max and boundary)");
       continue;
     }
@@ -107,7 +112,8 @@ void check_domain(Context& ctx) {
   }
   for (const auto& k : keys)
     if (!entries.count(k)) ctx.error(ctx.item_range(d), "the domain has no '" + k + "'");
-  if (auto it = entries.find("boundary"); it != entries.end()) check_boundary(ctx, *it->second->value);
+  if (auto it = entries.find("boundary"); it != entries.end())
+    check_boundary(ctx, *it->second->value);
   check_box(ctx, entries);
 }
 

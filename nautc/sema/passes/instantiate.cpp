@@ -25,7 +25,9 @@ int param_index(const std::vector<ast::Ident>& params, const std::string& name) 
   return -1;
 }
 
-std::string side_text(ast::Side s) { return s == ast::Side::i ? "[i]" : "[j]"; }
+std::string side_text(ast::Side s) {
+  return s == ast::Side::i ? "[i]" : "[j]";
+}
 
 class Instantiator {
  public:
@@ -48,7 +50,8 @@ class Instantiator {
     if (c.target < 0) return;
     const ast::FnDecl& f = *ctx_.program.functions[static_cast<std::size_t>(c.target)];
     if (std::find(st.fns.begin(), st.fns.end(), c.target) != st.fns.end()) {
-      ctx_.error(c.callee_range, "'" + f.name.name + "' calls itself; functions cannot be recursive");
+      ctx_.error(c.callee_range,
+                 "'" + f.name.name + "' calls itself; functions cannot be recursive");
       c.expansion.reset();
       return;
     }
@@ -63,7 +66,13 @@ class Instantiator {
   void substitute_fn(Expr& e, const ast::FnDecl& f, const ast::Call& c) {
     if (auto* n = std::get_if<ast::NameRef>(&e.node); n && n->symbol < 0) {
       if (int p = param_index(f.params, n->name); p >= 0) {
-        e = std::move(*ast::clone(*c.args[static_cast<std::size_t>(p)]));
+        const Expr& arg = *c.args[static_cast<std::size_t>(p)];
+        e = std::move(*ast::clone(arg));
+        // A pair parameter passed on through a fn keeps its origin (checked per call site).
+        if (auto it = ctx_.param_origins.find(&arg); it != ctx_.param_origins.end()) {
+          const ParamOrigin origin = it->second;
+          ctx_.param_origins[&e] = origin;
+        }
         return;
       }
     }
@@ -94,15 +103,16 @@ class Instantiator {
       if (is_per_particle_leaf(s)) {
         e.node = ast::PairRef{s.name, side, n->symbol};
       } else if (is_pair_quantity(s)) {
-        ctx_.error(e.range, "'" + n->name + "' already depends on the neighbour; it cannot be taken at " +
+        ctx_.error(e.range, "'" + n->name +
+                                "' already depends on the neighbour; it cannot be taken at " +
                                 side_text(side));
       }
       return;
     }
     if (auto* r = std::get_if<ast::PairRef>(&e.node)) {
       if (r->side != side)
-        ctx_.error(e.range, "'" + r->name + side_text(r->side) + "' cannot be taken at " +
-                                side_text(side));
+        ctx_.error(e.range,
+                   "'" + r->name + side_text(r->side) + "' cannot be taken at " + side_text(side));
       return;
     }
     if (auto* c = std::get_if<ast::Call>(&e.node); c && c->expansion) to_side(*c->expansion, side);
@@ -148,7 +158,8 @@ class Instantiator {
       else if (c->kind == ast::CallKind::builtin && is_integrator(c->builtin))
         what = "an integrator (" + c->builtin + ")";
       if (!what.empty()) {
-        ctx_.error(e.range, "an argument of the pair interaction '" + pair + "' cannot contain " + what);
+        ctx_.error(e.range,
+                   "an argument of the pair interaction '" + pair + "' cannot contain " + what);
         return false;
       }
       if (c->expansion && !check_pure(*c->expansion, pair)) return false;
@@ -242,7 +253,9 @@ class Instantiator {
       if (plain) {
         e.node = ast::NameRef{r.name, r.symbol};
       } else if (s.part == Part::plus) {
-        ctx_.error(e.range, "'" + r.name + "[j]' cannot be used in the plus term: it is evaluated once per particle i");
+        ctx_.error(e.range,
+                   "'" + r.name +
+                       "[j]' cannot be used in the plus term: it is evaluated once per particle i");
         e.node = ast::NameRef{r.name, r.symbol};
       }
       return;
@@ -252,7 +265,9 @@ class Instantiator {
     if (plain) {
       e = std::move(*ast::clone(arg(s, p)));
     } else if (s.part == Part::plus) {
-      ctx_.error(e.range, "'" + r.name + "[j]' cannot be used in the plus term: it is evaluated once per particle i");
+      ctx_.error(e.range,
+                 "'" + r.name +
+                     "[j]' cannot be used in the plus term: it is evaluated once per particle i");
       e = std::move(*ast::clone(arg(s, p)));
     } else {
       replace_at_side(e, arg(s, p), side, true);

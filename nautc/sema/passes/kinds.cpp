@@ -20,8 +20,10 @@ std::string why_not(const ast::Symbol& s) {
     case SymbolKind::param:
       return "cannot assign to param '" + s.name +
              "': params are fixed during a run; declare it with 'var' to change it";
-    case SymbolKind::kernel: return "cannot assign to kernel name '" + s.name + "'";
-    default: break;
+    case SymbolKind::kernel:
+      return "cannot assign to kernel name '" + s.name + "'";
+    default:
+      break;
   }
   if (s.name == "t") return "cannot assign to 't': the runtime advances the time";
   return "cannot assign to built-in '" + s.name + "'; only fields, vars, r and dt can be assigned";
@@ -35,7 +37,8 @@ int lhs_symbol(Context& ctx, const ast::Ident& lhs) {
     return -1;
   }
   if (l.entity.kind != EntityKind::symbol) {
-    ctx.error(lhs.range, "cannot assign to '" + lhs.name + "': only fields, vars, r and dt can be assigned");
+    ctx.error(lhs.range,
+              "cannot assign to '" + lhs.name + "': only fields, vars, r and dt can be assigned");
     return -1;
   }
   const int k = l.entity.index;

@@ -39,7 +39,9 @@ class Checker {
       if (r.in_within)
         ctx_.error(e.range, "'" + s.name + "' cannot be used in the interaction radius");
       else if (r.in_plus)
-        ctx_.error(e.range, "'" + s.name + "' cannot be used in the plus term: it is evaluated once per particle");
+        ctx_.error(
+            e.range,
+            "'" + s.name + "' cannot be used in the plus term: it is evaluated once per particle");
       else if (!r.in_pair)
         ctx_.error(e.range, "'" + s.name + "' is only defined inside a pair body");
     } else if (r.in_pair && !r.in_plus && is_per_particle_leaf(s)) {
@@ -51,7 +53,9 @@ class Checker {
   void pair_ref(const Expr& e, const ast::PairRef& p, const Rules& r) {
     const std::string text = p.name + (p.side == ast::Side::i ? "[i]" : "[j]");
     if (r.in_plus)
-      ctx_.error(e.range, "'" + text + "' cannot be used in the plus term: it is evaluated once per particle i");
+      ctx_.error(
+          e.range,
+          "'" + text + "' cannot be used in the plus term: it is evaluated once per particle i");
     else if (!r.in_pair)
       ctx_.error(e.range, "'" + text + "' can only be used inside a pair body");
   }
@@ -62,9 +66,11 @@ class Checker {
     const auto& inst = ctx_.program.pair_instances[static_cast<std::size_t>(o.instance)];
     const ast::PairDecl& p = *ctx_.program.pairs[static_cast<std::size_t>(inst.pair)];
     const std::string& param = p.params[static_cast<std::size_t>(o.param)].name;
-    if (ctx_.error(e.range, "this argument of '" + inst.call->callee + "' is per-particle, but the pair body uses '" +
-                                param + "' without [i] or [j]"))
-      ctx_.note(o.use, "'" + param + "' is used here; write '" + param + "[i]' or '" + param + "[j]'");
+    if (ctx_.error(e.range, "this argument of '" + inst.call->callee +
+                                "' is per-particle, but the pair body uses '" + param +
+                                "' without [i] or [j]"))
+      ctx_.note(o.use,
+                "'" + param + "' is used here; write '" + param + "[i]' or '" + param + "[j]'");
   }
 
   void call(const Expr& e, const ast::Call& c, const Rules& r) {
@@ -75,18 +81,22 @@ class Checker {
         return;
       case ast::CallKind::pair:
         if (!pair_ctx && !r.pairs)
-          ctx_.error(e.range, "the pair interaction '" + c.callee + "' cannot be used in " + r.what +
-                                  "; only in step equations");
+          ctx_.error(e.range, "the pair interaction '" + c.callee + "' cannot be used in " +
+                                  r.what + "; only in step equations");
         if (c.instance >= 0 && !pair_ctx) instance(c.instance, r);
         return;
       case ast::CallKind::reduction:
         if (pair_ctx)
-          ctx_.error(e.range, "a reduction (" + c.builtin + ") cannot be used inside a pair interaction");
+          ctx_.error(e.range,
+                     "a reduction (" + c.builtin + ") cannot be used inside a pair interaction");
         else if (!r.reductions)
           ctx_.error(e.range, "a reduction (" + c.builtin + ") cannot be used in " + r.what);
         break;
-      case ast::CallKind::builtin: builtin(e, c, r, pair_ctx); break;
-      default: break;
+      case ast::CallKind::builtin:
+        builtin(e, c, r, pair_ctx);
+        break;
+      default:
+        break;
     }
     for (const auto& a : c.args)
       if (a) walk(*a, r);
@@ -102,7 +112,8 @@ class Checker {
     }
     if (!is_integrator(c.builtin)) return;
     if (pair_ctx || !r.integrators) {
-      ctx_.error(e.range, "the integrator " + c.builtin + "() can only be used on the right side of a step equation");
+      ctx_.error(e.range, "the integrator " + c.builtin +
+                              "() can only be used on the right side of a step equation");
       return;
     }
     const std::size_t k = c.builtin == "corrector" ? 0 : c.builtin == "verlet_v" ? 1 : 9;
@@ -112,8 +123,10 @@ class Checker {
                     (sym(n->symbol).kind == ast::SymbolKind::field ||
                      sym(n->symbol).kind == ast::SymbolKind::var || sym(n->symbol).name == "r");
     if (!ok && c.args[k]->type.known())
-      ctx_.error(c.args[k]->range, std::string(k == 0 ? "the first" : "the second") + " argument of " +
-                                       c.builtin + "() must be a field, a var or r: it uses the value before its last assignment");
+      ctx_.error(
+          c.args[k]->range,
+          std::string(k == 0 ? "the first" : "the second") + " argument of " + c.builtin +
+              "() must be a field, a var or r: it uses the value before its last assignment");
   }
 
   void instance(int index, const Rules& outer) {
@@ -176,9 +189,15 @@ std::string describe_culprit(const Context& ctx, const Expr& e) {
 Rules rules_for(const Site& s) {
   Rules r;
   switch (s.kind) {
-    case SiteKind::const_init: r.what = "a const"; break;
-    case SiteKind::param_init: r.what = "a param"; break;
-    case SiteKind::var_init: r.what = "the initial value of a var"; break;
+    case SiteKind::const_init:
+      r.what = "a const";
+      break;
+    case SiteKind::param_init:
+      r.what = "a param";
+      break;
+    case SiteKind::var_init:
+      r.what = "the initial value of a var";
+      break;
     case SiteKind::field_init:
       r.what = "the initial value of a field";
       r.rand = true;
@@ -187,12 +206,24 @@ Rules rules_for(const Site& s) {
       r.what = "an equation";
       r.reductions = r.pairs = r.rand = r.integrators = true;
       break;
-    case SiteKind::domain: r.what = "the domain"; break;
-    case SiteKind::lattice_arg: r.what = "a lattice"; break;
-    case SiteKind::particles_gid: r.what = "a particle set's gid"; break;
-    case SiteKind::seed: r.what = "the seed"; break;
-    case SiteKind::run: r.what = "the end of the run"; break;
-    default: r.what = "the output interval"; break;
+    case SiteKind::domain:
+      r.what = "the domain";
+      break;
+    case SiteKind::lattice_arg:
+      r.what = "a lattice";
+      break;
+    case SiteKind::particles_gid:
+      r.what = "a particle set's gid";
+      break;
+    case SiteKind::seed:
+      r.what = "the seed";
+      break;
+    case SiteKind::run:
+      r.what = "the end of the run";
+      break;
+    default:
+      r.what = "the output interval";
+      break;
   }
   return r;
 }
@@ -206,22 +237,34 @@ struct Limit {
 Limit limit_for(const Context& ctx, const Site& s) {
   const std::string q = "'" + s.label + "'";
   switch (s.kind) {
-    case SiteKind::const_init: return {Locality::constant, "const " + q + " must be a compile-time constant", ""};
-    case SiteKind::param_init: return {Locality::param, "param " + q + " can only depend on consts and params", ""};
-    case SiteKind::var_init: return {Locality::global, "the initial value of var " + q + " must be global", ""};
-    case SiteKind::domain: return {Locality::param, "the domain's " + q + " must be a constant or a param", ""};
-    case SiteKind::lattice_arg: return {Locality::param, "the lattice's " + q + " must be a constant or a param", ""};
-    case SiteKind::particles_gid: return {Locality::constant, "the gid of particle set " + q + " must be a constant", ""};
-    case SiteKind::seed: return {Locality::constant, "the seed must be a constant", ""};
-    case SiteKind::run: return {Locality::param, "the end of the run must be a constant or a param", ""};
-    case SiteKind::output_every: return {Locality::global, "the output interval must be global", "; use a reduction"};
+    case SiteKind::const_init:
+      return {Locality::constant, "const " + q + " must be a compile-time constant", ""};
+    case SiteKind::param_init:
+      return {Locality::param, "param " + q + " can only depend on consts and params", ""};
+    case SiteKind::var_init:
+      return {Locality::global, "the initial value of var " + q + " must be global", ""};
+    case SiteKind::domain:
+      return {Locality::param, "the domain's " + q + " must be a constant or a param", ""};
+    case SiteKind::lattice_arg:
+      return {Locality::param, "the lattice's " + q + " must be a constant or a param", ""};
+    case SiteKind::particles_gid:
+      return {Locality::constant, "the gid of particle set " + q + " must be a constant", ""};
+    case SiteKind::seed:
+      return {Locality::constant, "the seed must be a constant", ""};
+    case SiteKind::run:
+      return {Locality::param, "the end of the run must be a constant or a param", ""};
+    case SiteKind::output_every:
+      return {Locality::global, "the output interval must be global", "; use a reduction"};
     case SiteKind::equation: {
       const int lhs = ctx.equation_lhs[static_cast<std::size_t>(s.equation)];
-      if (lhs < 0 || ctx.program.symbols[static_cast<std::size_t>(lhs)].kind != ast::SymbolKind::var) break;
+      if (lhs < 0 ||
+          ctx.program.symbols[static_cast<std::size_t>(lhs)].kind != ast::SymbolKind::var)
+        break;
       return {Locality::global, "var " + q + " cannot take a per-particle value",
               "; use a reduction: sum(…), mean(…), max(…) or min(…)"};
     }
-    default: break;
+    default:
+      break;
   }
   return {};
 }
@@ -244,9 +287,11 @@ void check_limit(Context& ctx, const Expr& e, const Limit& l, const Rules& r) {
 
 void check_where(Context& ctx, const Site& s, const Rules& r) {
   const int lhs = ctx.equation_lhs[static_cast<std::size_t>(s.equation)];
-  if (lhs < 0 || ctx.program.symbols[static_cast<std::size_t>(lhs)].kind != ast::SymbolKind::var) return;
+  if (lhs < 0 || ctx.program.symbols[static_cast<std::size_t>(lhs)].kind != ast::SymbolKind::var)
+    return;
   check_limit(ctx, *s.where,
-              {Locality::global, "the condition of an equation for var '" + s.label + "' must be global", ""},
+              {Locality::global,
+               "the condition of an equation for var '" + s.label + "' must be global", ""},
               r);
 }
 

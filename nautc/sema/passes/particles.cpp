@@ -12,7 +12,6 @@ namespace naut::sema {
 
 namespace {
 
-
 bool shape_ok(Context& ctx, const ast::NamedArg& a, bool scalar_ok) {
   const Type t = a.value->type;
   if (!t.known()) return false;
@@ -31,21 +30,24 @@ void check_lattice_values(Context& ctx, const ast::ParticlesDecl& p,
   const auto s = fold_per_axis(ctx, *size->value), h = fold_per_axis(ctx, *spacing->value);
   for (std::size_t k = 0; k < h.size(); ++k)
     if (h[k] <= 0) {
-      ctx.error(spacing->value->range, "the lattice spacing must be positive, not " + format_number(h[k]));
+      ctx.error(spacing->value->range,
+                "the lattice spacing must be positive, not " + format_number(h[k]));
       return;
     }
   for (std::size_t k = 0; k < s.size(); ++k)
     if (s[k] < 0) {
-      ctx.error(size->value->range, "the lattice size must not be negative (" + format_number(s[k]) + ")");
+      ctx.error(size->value->range,
+                "the lattice size must not be negative (" + format_number(s[k]) + ")");
       return;
     }
   if (s.empty() || h.empty()) return;
   for (std::size_t k = 0; k < s.size(); ++k)
     if (std::floor(s[k] / h[k]) < 1) {
       ctx.warning(size->value->range, "particle set '" + p.name.name + "' is empty: its size" +
-                                          (ctx.dim > 1 ? std::string(" along ") + "xyz"[k] : "") + " (" +
-                                          format_number(s[k]) + ") is less than its spacing (" +
-                                          format_number(h[k]) + ")");
+                                          (ctx.dim > 1 ? std::string(" along ") + "xyz"[k] : "") +
+                                          " (" + format_number(s[k]) +
+                                          ") is less than its spacing (" + format_number(h[k]) +
+                                          ")");
       return;
     }
 }
@@ -57,18 +59,21 @@ void check_lattice(Context& ctx, const ast::ParticlesDecl& p) {
     if (!a.value) continue;
     if (std::find(names.begin(), names.end(), a.name.name) == names.end()) {
       ctx.error(a.name.range, "unknown lattice argument '" + a.name.name + "'" +
-                                  did_you_mean(a.name.name, names) + " (the arguments are origin, size and spacing)");
+                                  did_you_mean(a.name.name, names) +
+                                  " (the arguments are origin, size and spacing)");
       continue;
     }
     auto [it, fresh] = args.emplace(a.name.name, &a);
-    if (!fresh && ctx.error(a.name.range, "the lattice argument '" + a.name.name + "' is given twice"))
+    if (!fresh &&
+        ctx.error(a.name.range, "the lattice argument '" + a.name.name + "' is given twice"))
       ctx.note(it->second->name.range, "first given here");
   }
   bool ok = true;
   for (const auto& n : names) {
     auto it = args.find(n);
     if (it == args.end()) {
-      ctx.error(p.name.range, "the lattice of particle set '" + p.name.name + "' has no '" + n + "'");
+      ctx.error(p.name.range,
+                "the lattice of particle set '" + p.name.name + "' has no '" + n + "'");
       ok = false;
     } else {
       ok = shape_ok(ctx, *it->second, n == "spacing") && ok;

@@ -44,7 +44,8 @@ class Resolver {
     locals_.clear();
     for (const auto& q : p.params) add_local(q, Local::Kind::param);
     const std::size_t params = locals_.size();
-    for (const auto& l : p.lets) locals_.push_back({Local::Kind::hidden, l.name.name, l.name.range});
+    for (const auto& l : p.lets)
+      locals_.push_back({Local::Kind::hidden, l.name.name, l.name.range});
     part_ = "the interaction radius";
     if (p.within) expr(*p.within);
     part_ = "the plus term";
@@ -111,12 +112,14 @@ class Resolver {
       return -1;
     }
     switch (l.entity.kind) {
-      case EntityKind::symbol: break;
+      case EntityKind::symbol:
+        break;
       case EntityKind::function:
       case EntityKind::pair:
-        ctx_.error(range, "'" + n + "' is a " +
-                              (l.entity.kind == EntityKind::pair ? "pair interaction" : "function") +
-                              "; call it with arguments: " + n + "(…)");
+        ctx_.error(range,
+                   "'" + n + "' is a " +
+                       (l.entity.kind == EntityKind::pair ? "pair interaction" : "function") +
+                       "; call it with arguments: " + n + "(…)");
         return -1;
       case EntityKind::module:
         ctx_.error(range, "'" + n + "' is a module; write '" + n + ".NAME' for one of its names");
@@ -124,7 +127,9 @@ class Resolver {
       case EntityKind::particle_set:
         ctx_.error(range, "'" + n + "' is a particle set, not a value");
         return -1;
-      default: unknown(range, n, false); return -1;
+      default:
+        unknown(range, n, false);
+        return -1;
     }
     const int k = l.entity.index;
     sym(k).used = true;
@@ -179,9 +184,10 @@ class Resolver {
     if (k < 0) return;
     if (!is_per_particle_leaf(sym(k))) {
       const ast::Symbol& s = sym(k);
-      const std::string what = s.kind == ast::SymbolKind::builtin ? locality_name(s.type.locality)
-                                                                  : "a " + kind_word(s);
-      ctx_.error(e.range, "'" + p.name + "' is " + what + ", not a per-particle value; write it without " + side);
+      const std::string what =
+          s.kind == ast::SymbolKind::builtin ? locality_name(s.type.locality) : "a " + kind_word(s);
+      ctx_.error(e.range, "'" + p.name + "' is " + what +
+                              ", not a per-particle value; write it without " + side);
       return;
     }
     p.symbol = k;
@@ -189,8 +195,14 @@ class Resolver {
 
   void member(ast::Expr& e, ast::Member& mb) {
     auto* base = mb.base ? std::get_if<ast::NameRef>(&mb.base->node) : nullptr;
-    if (!base || local(base->name) || used_module(ctx_, m_, base->name) < 0 ||
-        ctx_.scope(m_).names.count(base->name) == 0) {
+    if (base && !local(base->name) && used_module(ctx_, m_, base->name) < 0 &&
+        lookup_name(ctx_, m_, base->name).entity.kind == EntityKind::none && loaded(base->name)) {
+      ctx_.error(e.range,
+                 "module '" + base->name + "' is not used here; add 'use " + base->name + "'");
+      e.node = ast::NameRef{base->name + "." + mb.member, -1};
+      return;
+    }
+    if (!base || local(base->name) || used_module(ctx_, m_, base->name) < 0) {
       if (mb.base) expr(*mb.base);
       return;
     }
@@ -209,6 +221,12 @@ class Resolver {
     e.node = ast::NameRef{qualified, k};
   }
 
+  bool loaded(const std::string& module) const {
+    for (std::size_t k = 1; k < ctx_.scopes.size(); ++k)
+      if (ctx_.scopes[k].name == module) return true;
+    return false;
+  }
+
   void call(ast::Expr& e, ast::Call& c) {
     if (local(c.callee)) {
       ctx_.error(c.callee_range, "'" + c.callee + "' is a parameter, not a function");
@@ -218,8 +236,8 @@ class Resolver {
       return builtin_call(e, c);
     Lookup l = lookup_name(ctx_, m_, c.callee);
     if (!l.ambiguous.empty()) {
-      ctx_.error(c.callee_range, "'" + c.callee + "' is ambiguous: it may be '" +
-                                     l.ambiguous[0] + "' or '" + l.ambiguous[1] + "'");
+      ctx_.error(c.callee_range, "'" + c.callee + "' is ambiguous: it may be '" + l.ambiguous[0] +
+                                     "' or '" + l.ambiguous[1] + "'");
       return;
     }
     const Entity& ent = l.entity;
@@ -227,8 +245,8 @@ class Resolver {
       return user_call(e, c, ent);
     }
     if (ent.kind == EntityKind::symbol) {
-      ctx_.error(c.callee_range, "'" + c.callee + "' is a " + kind_word(sym(ent.index)) +
-                                     ", not a function");
+      ctx_.error(c.callee_range,
+                 "'" + c.callee + "' is a " + kind_word(sym(ent.index)) + ", not a function");
       return;
     }
     if (ent.kind == EntityKind::module || ent.kind == EntityKind::particle_set) {
@@ -240,7 +258,8 @@ class Resolver {
       if (const int u = used_module(ctx_, m_, mod); u >= 0) {
         std::vector<std::string> candidates;
         for (const auto& [n, en] : ctx_.scope(u).names)
-          if (en.kind == EntityKind::function || en.kind == EntityKind::pair) candidates.push_back(n);
+          if (en.kind == EntityKind::function || en.kind == EntityKind::pair)
+            candidates.push_back(n);
         ctx_.error(c.callee_range, "module '" + mod + "' has no function or pair '" + member + "'" +
                                        did_you_mean(member, candidates));
         return;
@@ -253,8 +272,8 @@ class Resolver {
     const int n = static_cast<int>(c.args.size());
     const Builtin* b = find_builtin(c.callee, n);
     if (!b) {
-      ctx_.error(e.range, c.callee + "() " + std::string(builtin_arity_text(c.callee)) +
-                              ", not " + std::to_string(n));
+      ctx_.error(e.range, c.callee + "() " + std::string(builtin_arity_text(c.callee)) + ", not " +
+                              std::to_string(n));
       return;
     }
     c.kind = b->reduction ? ast::CallKind::reduction : ast::CallKind::builtin;
@@ -263,8 +282,9 @@ class Resolver {
 
   void user_call(ast::Expr& e, ast::Call& c, const Entity& ent) {
     const bool is_pair = ent.kind == EntityKind::pair;
-    const auto& params = is_pair ? ctx_.program.pairs[static_cast<std::size_t>(ent.index)]->params
-                                 : ctx_.program.functions[static_cast<std::size_t>(ent.index)]->params;
+    const auto& params = is_pair
+                             ? ctx_.program.pairs[static_cast<std::size_t>(ent.index)]->params
+                             : ctx_.program.functions[static_cast<std::size_t>(ent.index)]->params;
     c.kind = is_pair ? ast::CallKind::pair : ast::CallKind::function;
     (is_pair ? ctx_.pair_used : ctx_.function_used)[static_cast<std::size_t>(ent.index)] = true;
     if (params.size() != c.args.size()) {

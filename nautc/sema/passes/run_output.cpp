@@ -30,7 +30,8 @@ void check_run(Context& ctx, const ast::RunDecl& r) {
   auto v = scalar_value(ctx, *r.value, steps ? "the number of steps" : "the end time");
   if (!v) return;
   if (steps && (*v < 1 || std::floor(*v) != *v))
-    ctx.error(r.value->range, "the number of steps must be a positive integer, not " + format_number(*v));
+    ctx.error(r.value->range,
+              "the number of steps must be a positive integer, not " + format_number(*v));
   if (!steps && *v <= 0)
     ctx.error(r.value->range, "the end time must be positive, not " + format_number(*v));
 }

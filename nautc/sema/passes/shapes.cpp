@@ -10,14 +10,19 @@ namespace naut::sema {
 
 namespace {
 
-Locality max_loc(Locality a, Locality b) { return std::max(a, b); }
+Locality max_loc(Locality a, Locality b) {
+  return std::max(a, b);
+}
 Type with(Type t, Locality l) {
   t.locality = l;
   return t;
 }
-Type unknown(Locality l = Locality::constant) { return Type{Shape::unknown, 0, l}; }
+Type unknown(Locality l = Locality::constant) {
+  return Type{Shape::unknown, 0, l};
+}
 const char* op_text(ast::BinaryOp op) {
-  static const char* texts[] = {"+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "and", "or"};
+  static const char* texts[] = {
+      "+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "and", "or"};
   return texts[static_cast<int>(op)];
 }
 
@@ -25,11 +30,16 @@ const char* op_text(ast::BinaryOp op) {
 
 std::string a_shape(Type t) {
   switch (t.shape) {
-    case Shape::scalar: return "a scalar";
-    case Shape::vector: return "a vector";
-    case Shape::matrix: return "a matrix";
-    case Shape::boolean: return "a boolean";
-    default: return "an unknown value";
+    case Shape::scalar:
+      return "a scalar";
+    case Shape::vector:
+      return "a vector";
+    case Shape::matrix:
+      return "a matrix";
+    case Shape::boolean:
+      return "a boolean";
+    default:
+      return "an unknown value";
   }
 }
 
@@ -113,9 +123,10 @@ void Typer::check_field(int k, const ast::Expr& init, Type t) {
   }
   if (s.type.same_shape(t)) return;
   if (t.shape == Shape::scalar && t.locality == Locality::constant) return;  // broadcast
-  ctx_.error(init.range, "field '" + s.name + "' is declared " + shape_name(s.type.shape) +
-                             ", but its initial value is " + a_shape(t) +
-                             (t.shape == Shape::scalar ? " (only a constant scalar broadcasts)" : ""));
+  ctx_.error(init.range,
+             "field '" + s.name + "' is declared " + shape_name(s.type.shape) +
+                 ", but its initial value is " + a_shape(t) +
+                 (t.shape == Shape::scalar ? " (only a constant scalar broadcasts)" : ""));
 }
 
 // ---------------------------------------------------------------- leaves
@@ -138,11 +149,11 @@ Type Typer::member(ast::Expr& e, const ast::Member& m) {
   const std::string& c = m.member;
   const int axis = c == "x" ? 0 : c == "y" ? 1 : c == "z" ? 2 : -1;
   SourceRange at = m.member_range.valid() ? m.member_range : e.range;
+  if (!b.known()) return unknown(b.locality);
   if (axis < 0) {
     ctx_.error(at, "unknown component '." + c + "'; a vector has the components .x, .y and .z");
     return unknown(b.locality);
   }
-  if (!b.known()) return unknown(b.locality);
   if (b.shape != Shape::vector) {
     ctx_.error(at, "'." + c + "' needs a vector, but this is " + a_shape(b));
     return unknown(b.locality);
@@ -162,8 +173,8 @@ Type Typer::unary(ast::Expr& e, const ast::Unary& u) {
   if (!t.known()) return t;
   if (u.op == ast::UnaryOp::not_) {
     if (t.shape == Shape::boolean) return t;
-    return bad(*u.operand, "'not' needs a boolean, not " + a_shape(t) +
-                               "; use a comparison such as 'x > 0'");
+    return bad(*u.operand,
+               "'not' needs a boolean, not " + a_shape(t) + "; use a comparison such as 'x > 0'");
   }
   if (t.shape == Shape::boolean) return bad(e, "cannot negate a boolean; use 'not'");
   return t;
@@ -200,11 +211,14 @@ Type Typer::arith(ast::Expr& e, const ast::Binary& b, Type l, Type r) {
         return bad(e, "cannot multiply two vectors; use dot(a, b), outer(a, b) or emul(a, b)");
       return bad(e, "cannot multiply a vector by a matrix; write transpose(A) * v");
     case ast::BinaryOp::div:
-      if (r.shape != Shape::scalar) return bad(*b.rhs, "the divisor must be a scalar, not " + a_shape(r));
+      if (r.shape != Shape::scalar)
+        return bad(*b.rhs, "the divisor must be a scalar, not " + a_shape(r));
       return l;
     default:
-      if (l.shape != Shape::scalar) return bad(*b.lhs, "'^' needs a scalar base, not " + a_shape(l));
-      if (r.shape != Shape::scalar) return bad(*b.rhs, "'^' needs a scalar exponent, not " + a_shape(r));
+      if (l.shape != Shape::scalar)
+        return bad(*b.lhs, "'^' needs a scalar base, not " + a_shape(l));
+      if (r.shape != Shape::scalar)
+        return bad(*b.rhs, "'^' needs a scalar exponent, not " + a_shape(r));
       return l;
   }
 }
@@ -228,7 +242,8 @@ Type Typer::compare(ast::Expr& e, const ast::Binary& b, Type l, Type r) {
   for (const auto* side : {&b.lhs, &b.rhs}) {
     const Type t = (*side)->type;
     if (t.shape != Shape::scalar)
-      return bad(**side, "'" + op + "' compares scalars, not " + std::string(a_shape(t)).substr(2) + "s");
+      return bad(**side,
+                 "'" + op + "' compares scalars, not " + std::string(a_shape(t)).substr(2) + "s");
   }
   return Type::boolean();
 }
@@ -291,14 +306,17 @@ Type Typer::call(ast::Expr& e, ast::Call& c) {
   }
   e.type.locality = loc;
   switch (c.kind) {
-    case ast::CallKind::builtin: return builtin(e, c, args);
-    case ast::CallKind::reduction: return reduction(e, c, args);
+    case ast::CallKind::builtin:
+      return builtin(e, c, args);
+    case ast::CallKind::reduction:
+      return reduction(e, c, args);
     case ast::CallKind::pair: {
       if (c.instance < 0) return unknown(Locality::per_particle);
       type_instance(c.instance);
       return ctx_.program.pair_instances[static_cast<std::size_t>(c.instance)].result;
     }
-    default: return unknown(loc);
+    default:
+      return unknown(loc);
   }
 }
 
@@ -321,15 +339,17 @@ void Typer::type_instance(int index) {
     if (!part) return;
     const Type t = type(*part);
     if (!t.known() || t.same_shape(inst.result)) return;
-    if (ctx_.error(written ? written->range : part->range, "pair '" + p.name.name + "' is declared " + shape_name(p.result) +
-                                    ", but its " + what + " is " + a_shape(t)))
+    if (ctx_.error(written ? written->range : part->range,
+                   "pair '" + p.name.name + "' is declared " + shape_name(p.result) + ", but its " +
+                       what + " is " + a_shape(t)))
       ctx_.note(p.result_range, "the result shape is declared here");
   };
   check(inst.sum.get(), p.sum, "sum");
   check(inst.plus.get(), p.plus, "plus term");
 }
 
-bool Typer::require(const ast::Expr& arg, Type t, Shape s, const std::string& who, const char* what) {
+bool Typer::require(const ast::Expr& arg, Type t, Shape s, const std::string& who,
+                    const char* what) {
   if (t.shape == s) return true;
   ctx_.error(arg.range, who + "() needs " + what + ", not " + a_shape(t));
   return false;
@@ -372,7 +392,8 @@ void check_shapes(Context& ctx) {
       typer.type(*s.expr);
     }
   }
-  for (std::size_t k = 0; k < ctx.program.symbols.size(); ++k) typer.ensure_symbol(static_cast<int>(k), {});
+  for (std::size_t k = 0; k < ctx.program.symbols.size(); ++k)
+    typer.ensure_symbol(static_cast<int>(k), {});
 }
 
 }  // namespace naut::sema

@@ -10,12 +10,16 @@ namespace naut::sema {
 
 namespace {
 
-Type unknown(Locality l) { return Type{Shape::unknown, 0, l}; }
+Type unknown(Locality l) {
+  return Type{Shape::unknown, 0, l};
+}
 Type with(Type t, Locality l) {
   t.locality = l;
   return t;
 }
-bool tensor(Type t) { return t.shape == Shape::scalar || t.shape == Shape::vector || t.shape == Shape::matrix; }
+bool tensor(Type t) {
+  return t.shape == Shape::scalar || t.shape == Shape::vector || t.shape == Shape::matrix;
+}
 
 }  // namespace
 
@@ -24,13 +28,14 @@ Type Typer::reduction(ast::Expr& e, ast::Call& c, const std::vector<Type>& args)
   if (!a.known()) return unknown(Locality::global);
   if (c.builtin == "max" || c.builtin == "min") {
     if (a.shape != Shape::scalar)
-      return with(bad(*c.args[0], c.builtin + "() over all particles needs a scalar, not " + a_shape(a) +
-                                      "; for the element-wise " + c.builtin + " write " + c.builtin +
-                                      "(a, b)"),
+      return with(bad(*c.args[0], c.builtin + "() over all particles needs a scalar, not " +
+                                      a_shape(a) + "; for the element-wise " + c.builtin +
+                                      " write " + c.builtin + "(a, b)"),
                   Locality::global);
     return Type::scalar(Locality::global);
   }
-  if (!tensor(a)) return with(bad(*c.args[0], c.builtin + "() cannot sum booleans"), Locality::global);
+  if (!tensor(a))
+    return with(bad(*c.args[0], c.builtin + "() cannot sum booleans"), Locality::global);
   (void)e;
   return with(a, Locality::global);
 }
@@ -59,26 +64,30 @@ Type Typer::builtin_shape(ast::Expr& e, ast::Call& c, const std::vector<Type>& a
     return false;
   };
   switch (b->rule) {
-    case BuiltinRule::elementwise1: return no_bool(0) ? a[0] : unknown(Locality::constant);
+    case BuiltinRule::elementwise1:
+      return no_bool(0) ? a[0] : unknown(Locality::constant);
     case BuiltinRule::elementwise2:
     case BuiltinRule::emul: {
       if (!no_bool(0) || !no_bool(1)) return unknown(Locality::constant);
       if (a[0].same_shape(a[1])) return a[0];
       if (b->rule == BuiltinRule::elementwise2 && a[1].shape == Shape::scalar) return a[0];
       if (b->rule == BuiltinRule::elementwise2 && a[0].shape == Shape::scalar) return a[1];
-      return bad(e, n + "() needs arguments of the same shape" +
-                        std::string(b->rule == BuiltinRule::elementwise2 ? " (or one scalar)" : "") +
-                        ", not " + a_shape(a[0]) + " and " + a_shape(a[1]));
+      return bad(e,
+                 n + "() needs arguments of the same shape" +
+                     std::string(b->rule == BuiltinRule::elementwise2 ? " (or one scalar)" : "") +
+                     ", not " + a_shape(a[0]) + " and " + a_shape(a[1]));
     }
     case BuiltinRule::clamp: {
       if (!no_bool(0) || !no_bool(1) || !no_bool(2)) return unknown(Locality::constant);
       for (std::size_t k = 1; k < 3; ++k)
         if (!a[k].same_shape(a[0]) && a[k].shape != Shape::scalar)
-          return bad(arg(k), "clamp() needs bounds of the same shape as its value (or scalars), not " +
-                                 a_shape(a[k]));
+          return bad(arg(k),
+                     "clamp() needs bounds of the same shape as its value (or scalars), not " +
+                         a_shape(a[k]));
       return a[0];
     }
-    default: return builtin_vector(e, c, a);
+    default:
+      return builtin_vector(e, c, a);
   }
 }
 
@@ -109,7 +118,8 @@ Type Typer::builtin_vector(ast::Expr& e, ast::Call& c, const std::vector<Type>& 
     case BuiltinRule::matrix_scalar:
       if (!need(0, Shape::matrix, "a matrix")) break;
       return Type::scalar();
-    default: return builtin_other(e, c, a);
+    default:
+      return builtin_other(e, c, a);
   }
   return unknown(Locality::constant);
 }
@@ -120,7 +130,8 @@ Type Typer::builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a
   auto arg = [&](std::size_t k) -> const ast::Expr& { return *c.args[k]; };
   auto scalar_at = [&](std::size_t k, const char* what) {
     if (a[k].shape == Shape::scalar) return true;
-    bad(arg(k), std::string("the ") + what + " of " + n + "() must be a scalar, not " + a_shape(a[k]));
+    bad(arg(k),
+        std::string("the ") + what + " of " + n + "() must be a scalar, not " + a_shape(a[k]));
     return false;
   };
   switch (b->rule) {
@@ -135,7 +146,8 @@ Type Typer::builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a
     case BuiltinRule::rand:
       if (!scalar_at(0, "lower bound") || !scalar_at(1, "upper bound")) break;
       return Type::scalar();
-    case BuiltinRule::elem: return elem(e, c, a);
+    case BuiltinRule::elem:
+      return elem(e, c, a);
     case BuiltinRule::integrator:
     case BuiltinRule::verlet_r: {
       const std::size_t last = a.size() - 1;
@@ -153,7 +165,8 @@ Type Typer::builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a
                                "() must be a kernel name such as 'cubic' or 'wendland_c2'");
       if (!scalar_at(1, "distance") || !scalar_at(2, "support radius")) break;
       return Type::scalar();
-    default: break;
+    default:
+      break;
   }
   return unknown(Locality::constant);
 }
@@ -172,9 +185,9 @@ Type Typer::elem(ast::Expr& e, ast::Call& c, const std::vector<Type>& a) {
       return bad(idx, "elem() needs constant integer indices (0-based)");
     const int limit = k == 1 ? rows : cols;
     if (v->v[0] < 0 || v->v[0] >= limit)
-      return bad(idx, "index " + format_number(v->v[0]) + " is out of range: " +
-                          (k == 1 ? "rows" : "columns") + " are numbered 0 to " +
-                          std::to_string(limit - 1));
+      return bad(idx, "index " + format_number(v->v[0]) +
+                          " is out of range: " + (k == 1 ? "rows" : "columns") +
+                          " are numbered 0 to " + std::to_string(limit - 1));
   }
   return Type::scalar();
 }

@@ -8,12 +8,12 @@ namespace {
 
 std::string item_word(const ast::ItemNode& node) {
   static_assert(std::variant_size_v<ast::ItemNode> == 12);
-  static const char* words[] = {"dimensions", "use",  "seed",      "global", "field", "domain",
-                                "particles",  "fn",   "pair",      "step",   "run",   "output"};
+  static const char* words[] = {"dimensions", "use", "seed", "global", "field", "domain",
+                                "particles",  "fn",  "pair", "step",   "run",   "output"};
   if (auto* g = std::get_if<ast::GlobalDecl>(&node))
-    return g->kind == ast::GlobalKind::const_ ? "const"
+    return g->kind == ast::GlobalKind::const_  ? "const"
            : g->kind == ast::GlobalKind::param ? "param"
-                                                : "var";
+                                               : "var";
   return words[node.index()];
 }
 
@@ -88,7 +88,8 @@ void collect_case_items(Context& ctx) {
   missing(ctx, !p.domain, "the case has no 'domain { cell = … min = … max = … boundary = … }'");
   missing(ctx, p.particle_sets.empty(), "the case has no particles: add a 'particles' statement");
   missing(ctx, !p.step, "the case has no 'step { … }' block");
-  missing(ctx, !p.run, "the case has no 'run' statement: add 'run until t >= …' or 'run for N steps'");
+  missing(ctx, !p.run,
+          "the case has no 'run' statement: add 'run until t >= …' or 'run for N steps'");
 }
 
 }  // namespace

@@ -23,7 +23,8 @@ std::vector<std::string> golden_names() {
   std::vector<std::string> names;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(fs::path(NAUT_SOURCE_DIR) / kDir, ec))
-    if (e.is_regular_file() && e.path().extension() == ".ntl") names.push_back(e.path().stem().string());
+    if (e.is_regular_file() && e.path().extension() == ".ntl")
+      names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }
@@ -68,9 +69,9 @@ TEST_P(GoldenDiag, RendersExpectedDiagnostics) {
     std::ofstream(expected_path, std::ios::binary) << actual;
     GTEST_SKIP() << "updated " << expected_path.string();
   }
-  ASSERT_TRUE(fs::exists(expected_path)) << "missing " << expected_path.string()
-                                         << " (run with NAUT_UPDATE_GOLDEN=1); output:\n"
-                                         << actual;
+  ASSERT_TRUE(fs::exists(expected_path))
+      << "missing " << expected_path.string() << " (run with NAUT_UPDATE_GOLDEN=1); output:\n"
+      << actual;
   const std::string expected = read(expected_path);
   EXPECT_EQ(actual, expected) << "in " << name << ".ntl";
   // A clean case renders nothing with "error:" in it, and an empty .expected means clean.

@@ -74,6 +74,24 @@ TEST(Lower, NoFusionGivesOneLoopPerEquation) {
   EXPECT_EQ(shape_of(l->lp), "cells(1:a) cells(1:c)");
 }
 
+TEST(Lower, NoFusionSplitsTheSumsOfOneEquation) {
+  B b;
+  b.field("a");
+  b.field("m");
+  b.eq("a", B::add(b.pair(b.at("m", Side::j)), b.pair(b.at("a", Side::j))));
+  auto fused = lower_it(b);
+  EXPECT_EQ(shape_of(fused->lp), "cells(2:a*)");
+  B c;
+  c.field("a");
+  c.field("m");
+  c.eq("a", B::add(c.pair(c.at("m", Side::j)), c.pair(c.at("a", Side::j))));
+  auto split = lower_it(c, false);
+  EXPECT_EQ(shape_of(split->lp), "cells(1:) cells(1:a)");
+  // The first pass stores its sum; the equation's own pass reads a at j and so buffers it.
+  EXPECT_TRUE(loop_at(split->lp, 0).sums[0].stored);
+  EXPECT_TRUE(loop_at(split->lp, 1).body[0].buffered == false);
+}
+
 TEST(Lower, IndependentPairSumsShareOnePass) {
   B b;
   b.field("rho");

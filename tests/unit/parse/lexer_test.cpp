@@ -72,7 +72,7 @@ TEST(Lexer, AgreesOnTrickyPieces) {
                         "|",
                         "é",
                         "\xff\xfe",
-                        std::string("a\0b", 3).c_str(),
+                       
                         "steps step stepss _a A9 9A",
                         "i j all self sum(x)",
                         "{[(;)]}",
@@ -80,6 +80,7 @@ TEST(Lexer, AgreesOnTrickyPieces) {
                         "x ? y : z"})
     expect_same_tokens(s);
   expect_same_tokens(std::string("nul\0byte\0", 9));
+  expect_same_tokens(std::string("a\0b", 3));
 }
 
 TEST(Lexer, AgreesOnRandomInput) {

@@ -11,9 +11,8 @@ TEST(Clone, CopiesNodesRangesAndAnnotations) {
   call.kind = CallKind::function;
   call.target = 4;
   call.args.push_back(make_expr(NameRef{"v", 7}, r));
-  call.expansion = make_expr(Binary{BinaryOp::mul, make_expr(NumberLit{2, "2"}, r),
-                                    make_expr(NameRef{"v", 7}, r)},
-                             r);
+  call.expansion = make_expr(
+      Binary{BinaryOp::mul, make_expr(NumberLit{2, "2"}, r), make_expr(NameRef{"v", 7}, r)}, r);
   auto e = make_expr(std::move(call), r);
   e->type = Type::vector(3, Locality::per_particle);
   ExprPtr c = clone(*e);
@@ -40,8 +39,10 @@ TEST(Clone, CopiesEveryNodeKind) {
   v.elems.push_back(make_expr(Unary{UnaryOp::neg, make_expr(BoolLit{true}, r)}, r));
   v.elems.push_back(make_expr(PairRef{"m", Side::j, 3}, r));
   v.elems.push_back(make_expr(Member{make_expr(NameRef{"a"}, r), "x", r}, r));
-  v.elems.push_back(make_expr(
-      Conditional{make_expr(BoolLit{false}, r), make_expr(NumberLit{1, ""}, r), make_expr(NumberLit{2, ""}, r)}, r));
+  v.elems.push_back(
+      make_expr(Conditional{make_expr(BoolLit{false}, r), make_expr(NumberLit{1, ""}, r),
+                            make_expr(NumberLit{2, ""}, r)},
+                r));
   auto e = make_expr(std::move(v), r);
   ExprPtr c = clone(*e);
   const auto& elems = std::get<VectorLit>(c->node).elems;

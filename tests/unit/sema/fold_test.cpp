@@ -18,10 +18,12 @@ double value_of(const Analysis& a, const std::string& name, std::size_t k = 0) {
 TEST(Fold, ConstsFold) {
   auto a = analyze_text(case_3d(
       "const R = 0.004\nconst mass = 7850 * 4/3 * R^3 * pi\nconst g = [0, 0, -9.81] * 2\n"
-      "const A = [[2, 0, 0], [0, 4, 0], [1, 0, 1]]\nconst Ai = inverse(A)\nconst d = det(A) + trace(A)\n"
+      "const A = [[2, 0, 0], [0, 4, 0], [1, 0, 1]]\nconst Ai = inverse(A)\nconst d = det(A) + "
+      "trace(A)\n"
       "const n = norm(cross(e_x, e_y)) + dot(g, e_z) + g.z\nconst b = 1 < 2 and not (2 == 3)\n"
-      "const c = b ? 10 : 20\nconst m = max(2, 3) + mod(-1, 3) + elem(A, 2, 0) + sign(-3) + round(2.5)\n"
-      "field s = mass + d + n + c + m + Ai.x\nstep {\n  s = s\n}\n"));
+      "const c = b ? 10 : 20\nconst m = max(2, 3) + mod(-1, 3) + elem(A, 2, 0) + sign(-3) + "
+      "round(2.5)\n"
+      "field s = mass + d + n + c + m + elem(Ai, 0, 0)\nstep {\n  s = s\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_DOUBLE_EQ(value_of(*a, "mass"), 7850 * 4.0 / 3 * std::pow(0.004, 3) * M_PI);
   EXPECT_EQ(a->symbol("g").value->type.shape, Shape::vector);
@@ -38,8 +40,9 @@ TEST(Fold, ConstsFold) {
 }
 
 TEST(Fold, KernelCallsFoldWithTheRuntimeFormulas) {
-  auto a = analyze_text(case_2d("const w = kernel(cubic, 0, 0.2)\nconst dw = kernel_deriv(Wp52220, 0.05, 0.2)\n"
-                                "field s = w + dw\nstep {\n  s = s\n}\n"));
+  auto a = analyze_text(
+      case_2d("const w = kernel(cubic, 0, 0.2)\nconst dw = kernel_deriv(Wp52220, 0.05, 0.2)\n"
+              "field s = w + dw\nstep {\n  s = s\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_DOUBLE_EQ(value_of(*a, "w"), sema::kernel_value({sema::KernelFamily::cubic, 2}, 0, 0.2));
   EXPECT_DOUBLE_EQ(value_of(*a, "dw"),
@@ -48,8 +51,9 @@ TEST(Fold, KernelCallsFoldWithTheRuntimeFormulas) {
 }
 
 TEST(Fold, ParamsKeepTheirDefaultAndStayRunTimeValues) {
-  auto a = analyze_text(case_2d("const k = 2\nparam mu = 0.1 * k\nparam nu = mu + 1\nvar A = nu * 2\n"
-                                "field s = mu\nstep {\n  s = s * nu + A\n}\n"));
+  auto a =
+      analyze_text(case_2d("const k = 2\nparam mu = 0.1 * k\nparam nu = mu + 1\nvar A = nu * 2\n"
+                           "field s = mu\nstep {\n  s = s * nu + A\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_DOUBLE_EQ(value_of(*a, "mu"), 0.2);
   EXPECT_DOUBLE_EQ(value_of(*a, "nu"), 1.2);
@@ -59,8 +63,9 @@ TEST(Fold, ParamsKeepTheirDefaultAndStayRunTimeValues) {
 }
 
 TEST(Fold, ErrorsInConstantsAreReportedAtTheirSource) {
-  auto a = analyze_text(case_2d("const z = 2 - 2\nconst a = 1 / z\nconst b = a + 1\nconst c = asin(2)\n"
-                                "field s = b + c\nstep {\n  s = s\n}\n"));
+  auto a =
+      analyze_text(case_2d("const z = 2 - 2\nconst a = 1 / z\nconst b = a + 1\nconst c = asin(2)\n"
+                           "field s = b + c\nstep {\n  s = s\n}\n"));
   const auto e = a->errors();
   ASSERT_EQ(e.size(), 2u) << a->render();
   EXPECT_EQ(e[0], "division by zero");
@@ -71,11 +76,15 @@ TEST(Fold, ErrorsInConstantsAreReportedAtTheirSource) {
 }
 
 TEST(Fold, EveryConstHasAValueOnSuccess) {
-  auto a = analyze_text(case_2d("use lib\nconst x = lib.y * 2 + twice(3)\nfield s = x\nstep {\n  s = s\n}\n"),
-                        {{"lib", "const y = 4\nfn twice(v) = 2 * v\n"}});
+  auto a = analyze_text(
+      case_2d("use lib\nconst x = lib.y * 2 + twice(3)\nfield s = x\nstep {\n  s = s\n}\n"),
+      {{"lib", "const y = 4\nfn twice(v) = 2 * v\n"}});
   ASSERT_TRUE(a->ok) << a->render();
-  for (const auto& s : a->program.symbols)
-    if (s.kind == ast::SymbolKind::const_) EXPECT_TRUE(s.value) << s.name;
+  for (const auto& s : a->program.symbols) {
+    if (s.kind == ast::SymbolKind::const_) {
+      EXPECT_TRUE(s.value) << s.name;
+    }
+  }
   EXPECT_DOUBLE_EQ(value_of(*a, "x"), 14);
 }
 

@@ -8,8 +8,9 @@ namespace naut::test {
 using ast::CallKind;
 
 TEST(Instantiate, FnCallsExpandWithTheirArguments) {
-  auto a = analyze_text(case_2d("fn sq(x) = x * x\nfn norm2(v) = sq(v.x) + sq(v.y)\nfield s = 1\n"
-                                "step {\n  s = norm2(r + [s, 1])\n}\n"));
+  auto a =
+      analyze_text(case_2d("fn sq(x) = x * x\nfn norm2(v) = sq(v.x) + sq(v.y)\nfield s = 1\n"
+                           "step {\n  s = norm2(r + [s, 1])\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   const auto& call = std::get<ast::Call>(a->rhs(0).node);
   EXPECT_EQ(call.kind, CallKind::function);
@@ -50,7 +51,7 @@ TEST(Instantiate, PairParametersBecomeSidesOfTheirArguments) {
   EXPECT_EQ(w.type, Type::scalar(Locality::pair));
   EXPECT_EQ(show(*inst.lets[0].value), "kernel(cubic, d_ij, 0.1)");
   EXPECT_EQ(show(*inst.sum),
-            "((((((2 * m[j]) + r[j].x) + k) - (((2 * m[i]) + r[i].x) + k)) * A) * w) + r[j].x)");
+            "(((((((2 * m[j]) + r[j].x) + k) - (((2 * m[i]) + r[i].x) + k)) * A) * w) + r[j].x)");
   EXPECT_EQ(show(*inst.plus), "(A * (((2 * m) + r.x) + k))");
   EXPECT_EQ(inst.result, Type::scalar(Locality::per_particle));
   EXPECT_EQ(inst.sum->type, Type::scalar(Locality::pair));
@@ -63,21 +64,24 @@ TEST(Instantiate, PairParametersBecomeSidesOfTheirArguments) {
 }
 
 TEST(Instantiate, EachCallGetsItsOwnInstance) {
-  auto a = analyze_text(case_2d("field m = 1\nfield n = 2\nfield s = 0\n"
-                                "pair p(x) : scalar within 0.05 {\n  let y = x[j]\n  sum y\n}\n"
-                                "step {\n  s = p(m) + p(n)\n}\n"));
+  auto a =
+      analyze_text(case_2d("field m = 1\nfield n = 2\nfield s = 0\n"
+                           "pair p(x) : scalar within 0.05 {\n  let y = x[j]\n  sum y\n}\n"
+                           "step {\n  s = p(m) + p(n)\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   ASSERT_EQ(a->program.pair_instances.size(), 2u);
   EXPECT_EQ(show(*a->program.pair_instances[0].lets[0].value), "m[j]");
   EXPECT_EQ(show(*a->program.pair_instances[1].lets[0].value), "n[j]");
-  EXPECT_NE(a->program.pair_instances[0].lets[0].symbol, a->program.pair_instances[1].lets[0].symbol);
+  EXPECT_NE(a->program.pair_instances[0].lets[0].symbol,
+            a->program.pair_instances[1].lets[0].symbol);
   EXPECT_EQ(show(*a->program.pair_instances[1].within), "0.05");
   EXPECT_EQ(a->program.pair_instances[1].within_kind, ast::WithinKind::expr);
 }
 
 TEST(Instantiate, PairCallsInsideFunctionsAreInstantiatedPerExpansion) {
-  auto a = analyze_text(case_2d("field m = 1\nfield s = 0\npair p(x) : scalar within all {\n  sum x[j]\n}\n"
-                                "fn twice(x) = 2 * p(x)\nstep {\n  s = twice(m) + twice(s)\n}\n"));
+  auto a = analyze_text(
+      case_2d("field m = 1\nfield s = 0\npair p(x) : scalar within all {\n  sum x[j]\n}\n"
+              "fn twice(x) = 2 * p(x)\nstep {\n  s = twice(m) + twice(s)\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   ASSERT_EQ(a->program.pair_instances.size(), 2u);
   EXPECT_EQ(a->program.pair_instances[0].within_kind, ast::WithinKind::all);
@@ -86,17 +90,19 @@ TEST(Instantiate, PairCallsInsideFunctionsAreInstantiatedPerExpansion) {
 }
 
 TEST(Instantiate, FnBodiesMayTakeTheirParametersAtASide) {
-  auto a = analyze_text(case_2d("field m = 1\nfield s = 0\nfn diff(x) = x[j] - x[i]\n"
-                                "pair p(y) : scalar within cell {\n  sum diff(y * 2)\n}\n"
-                                "step {\n  s = p(m)\n}\n"));
+  auto a =
+      analyze_text(case_2d("field m = 1\nfield s = 0\nfn diff(x) = x[j] - x[i]\n"
+                           "pair p(y) : scalar within cell {\n  sum diff(y * 2)\n}\n"
+                           "step {\n  s = p(m)\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
-  EXPECT_EQ(show(*a->program.pair_instances[0].sum), "diff((m[j] * 2)){((m[j] * 2) - (m[i] * 2))}");
+  EXPECT_EQ(show(*a->program.pair_instances[0].sum), "diff((m * 2)){((m[j] * 2) - (m[i] * 2))}");
 }
 
 TEST(Instantiate, PairArgumentsArePure) {
-  auto a = analyze_text(case_2d("field m = 1\nfn noisy(x) = x * rand(0, 1)\n"
-                                "pair p(x) : scalar within cell {\n  sum x[j]\n}\n"
-                                "step {\n  m = p(noisy(m))\n}\n"));
+  auto a =
+      analyze_text(case_2d("field m = 1\nfn noisy(x) = x * rand(0, 1)\n"
+                           "pair p(x) : scalar within cell {\n  sum x[j]\n}\n"
+                           "step {\n  m = p(noisy(m))\n}\n"));
   ASSERT_EQ(a->errors().size(), 1u) << a->render();
   EXPECT_EQ(a->errors()[0], "an argument of the pair interaction 'p' cannot contain rand()");
   EXPECT_TRUE(a->program.pair_instances.empty());
@@ -104,14 +110,25 @@ TEST(Instantiate, PairArgumentsArePure) {
 
 TEST(Instantiate, ModulePairsReadTheirOwnConstants) {
   auto a = analyze_text(case_2d("use lib\nfield m = 1\nstep {\n  m = lib.dens(m) + dens(m)\n}\n"),
-                        {{"lib", "const h = 0.05\npair dens(m) : scalar within 2 * h {\n"
-                                 "  sum m[j] * kernel(cubic, d_ij, 2 * h)\n}\n"}});
+                        {{"lib",
+                          "const h = 0.05\npair dens(m) : scalar within 2 * h {\n"
+                          "  sum m[j] * kernel(cubic, d_ij, 2 * h)\n}\n"}});
   ASSERT_TRUE(a->ok) << a->render();
   ASSERT_EQ(a->program.pair_instances.size(), 2u);
   const int h = a->program.find("lib.h");
   ASSERT_GE(h, 0);
   const auto& within = std::get<ast::Binary>(a->program.pair_instances[1].within->node);
   EXPECT_EQ(std::get<ast::NameRef>(within.rhs->node).symbol, h);
+}
+
+TEST(Instantiate, ParametersPassedOnThroughFunctionsAreCheckedPerCallSite) {
+  auto a =
+      analyze_text(case_2d("field m = 1\nfield s = 0\nfn twice(x) = 2 * x\n"
+                           "pair p(y) : scalar within cell {\n  sum twice(y)\n}\n"
+                           "step {\n  s = p(1) + p(m)\n}\n"));
+  ASSERT_EQ(a->errors().size(), 1u) << a->render();
+  EXPECT_EQ(a->errors()[0],
+            "this argument of 'p' is per-particle, but the pair body uses 'y' without [i] or [j]");
 }
 
 }  // namespace naut::test

@@ -6,8 +6,9 @@
 namespace naut::test {
 
 TEST(Kinds, FieldsVarsRAndDtAreAssignable) {
-  auto a = analyze_text(case_2d(
-      "field v : vector = 0\nvar A = 0\nstep {\n  v = v\n  A = A + 1\n  r = r + v * dt\n  dt = dt\n}\n"));
+  auto a =
+      analyze_text(case_2d("field v : vector = 0\nvar A = 0\nstep {\n  v = v\n  A = A + 1\n  r = r "
+                           "+ v * dt\n  dt = dt\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_TRUE(a->symbol("v").written);
   EXPECT_TRUE(a->symbol("A").written);
@@ -16,9 +17,10 @@ TEST(Kinds, FieldsVarsRAndDtAreAssignable) {
 }
 
 TEST(Kinds, ConstParamTimeAndIdsAreNot) {
-  auto a = analyze_text(case_2d("const g = 1\nparam mu = 1\nfield c = 1\nstep {\n"
-                                "  g = 2\n  mu = 2\n  t = 0\n  id = 1\n  gid = 1\n  pi = 3\n  e_x = e_y\n"
-                                "  c = c + g + mu\n}\n"));
+  auto a = analyze_text(
+      case_2d("const g = 1\nparam mu = 1\nfield c = 1\nstep {\n"
+              "  g = 2\n  mu = 2\n  t = 0\n  id = 1\n  gid = 1\n  pi = 3\n  e_x = e_y\n"
+              "  c = c + g + mu\n}\n"));
   const auto e = a->errors();
   ASSERT_EQ(e.size(), 7u) << a->render();
   EXPECT_TRUE(has(e, "cannot assign to const 'g'"));

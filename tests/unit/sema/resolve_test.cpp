@@ -49,7 +49,8 @@ TEST(Resolve, ImplicitDtIsAVarOfOneMillisecond) {
 }
 
 TEST(Resolve, DeclaredDtIsTheCasesVar) {
-  auto a = analyze_text(case_2d("var dt = 5e-4\nfield c = 1\nstep {\n  c = c + dt\n  dt = dt * 2\n}\n"));
+  auto a =
+      analyze_text(case_2d("var dt = 5e-4\nfield c = 1\nstep {\n  c = c + dt\n  dt = dt * 2\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   const auto& dt = a->symbol("dt");
   EXPECT_FALSE(dt.implicit);
@@ -122,8 +123,9 @@ TEST(Resolve, EquationsMayUseLaterDeclarations) {
 }
 
 TEST(Resolve, PairRefOfAGlobalIsAnError) {
-  auto a = analyze_text(case_2d("param h = 1\nfield m = 1\npair p(m) : scalar within cell {\n"
-                                "  sum m[j] * h[i] + h\n}\nstep {\n  m = p(m)\n}\n"));
+  auto a =
+      analyze_text(case_2d("param h = 1\nfield m = 1\npair p(m) : scalar within cell {\n"
+                           "  sum m[j] * h[i] + h\n}\nstep {\n  m = p(m)\n}\n"));
   ASSERT_EQ(a->errors().size(), 1u) << a->render();
   EXPECT_EQ(a->errors()[0], "'h' is a param, not a per-particle value; write it without [i]");
 }

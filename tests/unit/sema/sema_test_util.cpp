@@ -24,7 +24,9 @@ const ast::Symbol& Analysis::symbol(const std::string& name) const {
   return program.symbols[static_cast<std::size_t>(k)];
 }
 
-const ast::Expr& Analysis::rhs(std::size_t k) const { return *program.step->equations.at(k).rhs; }
+const ast::Expr& Analysis::rhs(std::size_t k) const {
+  return *program.step->equations.at(k).rhs;
+}
 
 std::unique_ptr<Analysis> analyze_text(
     const std::string& text, const std::vector<std::pair<std::string, std::string>>& modules) {
@@ -89,10 +91,13 @@ std::string show(const ast::Expr& e) {
         } else if constexpr (std::is_same_v<N, Unary>) {
           return join({n.op == UnaryOp::neg ? "-" : "not ", show(*n.operand)});
         } else if constexpr (std::is_same_v<N, Binary>) {
-          static const char* ops[] = {"+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "and", "or"};
-          return join({"(", show(*n.lhs), " ", ops[static_cast<int>(n.op)], " ", show(*n.rhs), ")"});
+          static const char* ops[] = {
+              "+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "and", "or"};
+          return join(
+              {"(", show(*n.lhs), " ", ops[static_cast<int>(n.op)], " ", show(*n.rhs), ")"});
         } else if constexpr (std::is_same_v<N, Conditional>) {
-          return join({"(", show(*n.cond), " ? ", show(*n.then_expr), " : ", show(*n.else_expr), ")"});
+          return join(
+              {"(", show(*n.cond), " ? ", show(*n.then_expr), " : ", show(*n.else_expr), ")"});
         } else if constexpr (std::is_same_v<N, Call>) {
           std::string s = n.callee + "(";
           for (std::size_t k = 0; k < n.args.size(); ++k) s += (k ? ", " : "") + show(*n.args[k]);

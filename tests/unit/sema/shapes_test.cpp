@@ -7,11 +7,13 @@ namespace naut::test {
 
 namespace {
 /// The type of the right side of the last equation of a 3-D case with the given declarations.
-std::unique_ptr<Analysis> typed(const std::string& decls, const std::string& lhs, const std::string& rhs) {
+std::unique_ptr<Analysis> typed(const std::string& decls, const std::string& lhs,
+                                const std::string& rhs) {
   return analyze_text(case_3d(decls + "step {\n  " + lhs + " = " + rhs + "\n}\n"));
 }
 const std::string kDecls =
-    "field s = 1\nfield v : vector = 0\nfield A : matrix = 0\nvar g = 0\nparam p = 1\nconst k = 2\n";
+    "field s = 1\nfield v : vector = 0\nfield A : matrix = 0\nvar g = 0\nparam p = 1\nconst k = "
+    "2\n";
 }  // namespace
 
 TEST(Shapes, ProductsFollowTheLinearAlgebraRules) {
@@ -28,9 +30,12 @@ TEST(Shapes, ProductsFollowTheLinearAlgebraRules) {
       {"s", "dot(v, v) + norm(v) + trace(A) + det(A) + v.z", Type::scalar(Locality::per_particle)},
       {"g", "k * p + g", Type::scalar(Locality::global)},
       {"A", "transpose(inverse(A)) + identity()", Type::matrix(3, Locality::per_particle)},
-      {"v", "cross(v, e_z) + normalize(v) + emul(v, v) - ediv(v, [1, 2, 3])", Type::vector(3, Locality::per_particle)},
-      {"v", "max(v, 0) + min(1, v) + clamp(v, 0, 1) + abs(v) + pow(v, 2)", Type::vector(3, Locality::per_particle)},
-      {"s", "if(s > 0 and not (s == 2), s, -s) + (v != v ? 1 : 0)", Type::scalar(Locality::per_particle)},
+      {"v", "cross(v, e_z) + normalize(v) + emul(v, v) - ediv(v, [1, 2, 3])",
+       Type::vector(3, Locality::per_particle)},
+      {"v", "max(v, 0) + min(1, v) + clamp(v, 0, 1) + abs(v) + pow(v, 2)",
+       Type::vector(3, Locality::per_particle)},
+      {"s", "if(s > 0 and not (s == 2), s, -s) + (v != v ? 1 : 0)",
+       Type::scalar(Locality::per_particle)},
   };
   for (const auto& c : cases) {
     auto a = typed(kDecls, c.lhs, c.rhs);
@@ -53,15 +58,17 @@ TEST(Shapes, LocalityIsTheLargestOperand) {
 }
 
 TEST(Shapes, RandIsPerParticleAndReductionsAreGlobal) {
-  auto a = analyze_text(case_2d("field c = rand(0, 1)\nvar M = 0\nstep {\n  M = sum(c * r).x + mean(c)\n}\n"));
+  auto a = analyze_text(
+      case_2d("field c = rand(0, 1)\nvar M = 0\nstep {\n  M = sum(c * r).x + mean(c)\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_EQ(a->symbol("c").init->type, Type::scalar(Locality::per_particle));
   EXPECT_EQ(a->rhs(0).type, Type::scalar(Locality::global));
 }
 
 TEST(Shapes, FieldShapesAreDeclaredOrInferred) {
-  auto a = analyze_text(case_2d("field v : vector = 0\nfield w = [1, 2]\nfield M : matrix = 2\n"
-                                "field u = v\nstep {\n  v = w + u\n  M = M\n}\n"));
+  auto a =
+      analyze_text(case_2d("field v : vector = 0\nfield w = [1, 2]\nfield M : matrix = 2\n"
+                           "field u = v\nstep {\n  v = w + u\n  M = M\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_EQ(a->symbol("v").type, Type::vector(2, Locality::per_particle));
   EXPECT_EQ(a->symbol("w").type, Type::vector(2, Locality::per_particle));
@@ -70,8 +77,9 @@ TEST(Shapes, FieldShapesAreDeclaredOrInferred) {
 }
 
 TEST(Shapes, GlobalsTakeTheirInitialValuesShape) {
-  auto a = analyze_text(case_2d("const g = [0, -9.81]\nparam mu = 0.1\nvar V = [0, 0]\n"
-                                "field v : vector = g\nstep {\n  v = v + (g + V) * mu\n}\n"));
+  auto a =
+      analyze_text(case_2d("const g = [0, -9.81]\nparam mu = 0.1\nvar V = [0, 0]\n"
+                           "field v : vector = g\nstep {\n  v = v + (g + V) * mu\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_EQ(a->symbol("g").type, Type::vector(2, Locality::constant));
   EXPECT_EQ(a->symbol("mu").type, Type::scalar(Locality::param));
@@ -81,15 +89,17 @@ TEST(Shapes, GlobalsTakeTheirInitialValuesShape) {
 TEST(Shapes, OnlyAConstantScalarBroadcasts) {
   auto a = analyze_text(case_2d("field s = 1\nfield v : vector = s\nstep {\n  v = v\n}\n"));
   ASSERT_EQ(a->errors().size(), 1u) << a->render();
-  EXPECT_EQ(a->errors()[0], "field 'v' is declared vector, but its initial value is a scalar "
-                            "(only a constant scalar broadcasts)");
+  EXPECT_EQ(a->errors()[0],
+            "field 'v' is declared vector, but its initial value is a scalar "
+            "(only a constant scalar broadcasts)");
 }
 
 TEST(Shapes, EachMistakeIsReportedOnce) {
   // The product is wrong; the sum, the function and the equation that contain it stay silent.
   auto a = typed(kDecls, "s", "sqrt((v * v) + 1).x + s");
   ASSERT_EQ(a->errors().size(), 1u) << a->render();
-  EXPECT_EQ(a->errors()[0], "cannot multiply two vectors; use dot(a, b), outer(a, b) or emul(a, b)");
+  EXPECT_EQ(a->errors()[0],
+            "cannot multiply two vectors; use dot(a, b), outer(a, b) or emul(a, b)");
   EXPECT_EQ(a->rhs(0).type.shape, Shape::unknown);
 }
 
@@ -107,7 +117,8 @@ TEST(Shapes, OperatorErrors) {
       {"det(v)", "det() needs a matrix, not a vector"},
       {"perp(v)", "perp() exists only in 2-D; in 3-D use cross(a, b)"},
       {"A.x", "'.x' needs a vector, but this is a matrix"},
-      {"max(v, A)", "max() needs arguments of the same shape (or one scalar), not a vector and a matrix"},
+      {"max(v, A)",
+       "max() needs arguments of the same shape (or one scalar), not a vector and a matrix"},
       {"emul(v, s)", "emul() needs arguments of the same shape, not a vector and a scalar"},
       {"rand(v, 1)", "the lower bound of rand() must be a scalar, not a vector"},
       {"[1, 2]", "a vector has 3 components in a 3-D case, but this one has 2"},
@@ -126,16 +137,19 @@ TEST(Shapes, EquationSidesHaveEqualShapes) {
 }
 
 TEST(Shapes, ReductionsOfVectorsSumButDoNotCompare) {
-  auto ok = analyze_text(case_2d("field v : vector = 0\nvar V = [0, 0]\nstep {\n  V = sum(v) + mean(v)\n}\n"));
+  auto ok = analyze_text(
+      case_2d("field v : vector = 0\nvar V = [0, 0]\nstep {\n  V = sum(v) + mean(v)\n}\n"));
   EXPECT_TRUE(ok->ok) << ok->render();
   auto bad = analyze_text(case_2d("field v : vector = 0\nvar V = 0\nstep {\n  V = min(v)\n}\n"));
   ASSERT_EQ(bad->errors().size(), 1u) << bad->render();
-  EXPECT_EQ(bad->errors()[0], "min() over all particles needs a scalar, not a vector; for the "
-                              "element-wise min write min(a, b)");
+  EXPECT_EQ(bad->errors()[0],
+            "min() over all particles needs a scalar, not a vector; for the "
+            "element-wise min write min(a, b)");
 }
 
 TEST(Shapes, IntegratorsNeedMatchingShapes) {
-  auto a = analyze_text(case_2d("field v : vector = 0\nfield a = 0\nstep {\n  v = euler(v, a, dt)\n}\n"));
+  auto a = analyze_text(
+      case_2d("field v : vector = 0\nfield a = 0\nstep {\n  v = euler(v, a, dt)\n}\n"));
   ASSERT_EQ(a->errors().size(), 1u) << a->render();
   EXPECT_EQ(a->errors()[0], "euler() needs values of the same shape, not a vector and a scalar");
 }

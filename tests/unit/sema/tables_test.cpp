@@ -21,9 +21,9 @@ TEST(Kernels, FamilyNamesTakeTheCaseDimensionUnlessSuffixed) {
 
 TEST(Kernels, OriginalNamesEncodeFamilyAndDimension) {
   const std::pair<const char*, KernelInfo> cases[] = {
-      {"Wp22210", {KernelFamily::quadratic, 1}},  {"Wp32220", {KernelFamily::cubic, 2}},
+      {"Wp22210", {KernelFamily::quadratic, 1}},   {"Wp32220", {KernelFamily::cubic, 2}},
       {"Wp52230", {KernelFamily::wendland_c2, 3}}, {"We21010", {KernelFamily::gaussian, 1}},
-      {"Wp01120", {KernelFamily::tophat, 2}},     {"Wp11130", {KernelFamily::cone, 3}},
+      {"Wp01120", {KernelFamily::tophat, 2}},      {"Wp11130", {KernelFamily::cone, 3}},
   };
   for (const auto& [name, info] : cases) {
     auto k = find_kernel(name, 3);
