@@ -67,7 +67,8 @@ pairItem
   ;
 pairJunk
   : (~(LET | SUM | NL | ';' | '{' | '}' | END | '+' | '-' | '*' | '/' | '^' | '<' | '<='
-      | '>' | '>=' | '==' | '!=' | AND | OR | '?' | ':' | '.' | '(' | '[' | ',' | WHERE) | braceGroup)
+      | '>' | '>=' | '==' | '!=' | AND | OR | '?' | ':' | '.' | '(' | '[' | ',' | WHERE)
+     | braceGroup)
     junkRest
   ;
 
@@ -86,7 +87,8 @@ sep : NL | ';' ;
 
 /// The rest of a line that cannot start an item of a block (`*Junk` above); the builder reports
 /// it. Braces inside it must balance. A junk line never starts with a token that could continue
-/// an expression (CONT), so that the end of an item is never mistaken for the start of junk.
+/// an expression (an operator, '.', '(', '[', ',', 'where'), so that the parser never takes the
+/// end of an item for the start of junk.
 junkRest : (~(NL | ';' | '{' | '}' | END) | braceGroup)* ;
 braceGroup : '{' (~('{' | '}' | END) | braceGroup)* '}' ;
 

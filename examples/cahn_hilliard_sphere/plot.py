@@ -26,17 +26,18 @@ for s, m in zip(snaps, mean_abs):
 
 targets = [0, 5, 30, t[-1]]
 picks = [int(np.argmin(np.abs(t - x))) for x in targets]
-fig = plt.figure(figsize=(14, 7))
+fig = plt.figure(figsize=(14, 7.5))
 for k, p in enumerate(picks):
-    ax = fig.add_subplot(2, 4, k + 1, projection="3d")
+    ax = fig.add_subplot(2, 4, k + 1)
     s = snaps[p]
-    front = s.points[:, 0] > -0.2                # the visible hemisphere, seen from +x
-    sc = ax.scatter(s.points[front, 1], s.points[front, 2], s.points[front, 0], c=s.fields["c"][front],
-                    cmap="RdBu_r", vmin=-1, vmax=1, s=6)
-    ax.view_init(elev=0, azim=-90)
+    front = s.points[:, 0] > 0                   # the hemisphere facing a viewer on the +x axis
+    order = np.argsort(s.points[front, 0])       # nearer points drawn last
+    y, z, c = s.points[front, 1][order], s.points[front, 2][order], s.fields["c"][front][order]
+    sc = ax.scatter(y, z, c=c, cmap="RdBu_r", vmin=-1, vmax=1, s=7)
+    ax.set_aspect("equal")
     ax.set_axis_off()
     ax.set_title(f"t = {s.time:.1f} s")
-fig.colorbar(sc, ax=fig.axes, shrink=0.4, location="top", label="c")
+fig.colorbar(sc, ax=fig.axes, shrink=0.45, location="right", label="c")
 ax = fig.add_subplot(2, 1, 2)
 ax.plot(t, mean_abs, "o-", ms=3)
 ax.set_xlabel("t [s]")

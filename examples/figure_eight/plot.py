@@ -24,7 +24,6 @@ snaps = nautout.series(out_dir)
 t = np.array([s.time for s in snaps])
 pos = np.array([s.points[np.argsort(s.fields["id"]), :2] for s in snaps])   # (time, body, xy)
 E = np.array([s.globals["E"] for s in snaps])
-E0 = -1.2871   # the initial energy of this choreography (E is computed from the first step on)
 k = int(np.argmin(np.abs(t - T0)))
 print(f"after one period (t = {t[k]:.6f}): distance from the start per body:",
       " ".join(f"{d:.2e}" for d in np.linalg.norm(pos[k] - pos[0], axis=1)))

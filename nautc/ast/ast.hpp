@@ -63,10 +63,10 @@ struct Conditional {
 /// What a call resolves to (sema fills it).
 enum class CallKind : std::uint8_t {
   unresolved,
-  builtin,     ///< math, vector algebra, rand, integrators, kernels, if: Call::builtin names it
-  reduction,   ///< sum / mean / max / min with one argument
-  function,    ///< a user `fn`
-  pair,        ///< a `pair` interaction
+  builtin,    ///< math, vector algebra, rand, integrators, kernels, if: Call::builtin names it
+  reduction,  ///< sum / mean / max / min with one argument
+  function,   ///< a user `fn`
+  pair,       ///< a `pair` interaction
 };
 struct Call {
   std::string callee;  ///< as written, dotted when module-qualified: "dem.hertz"
@@ -168,7 +168,7 @@ enum class WithinKind : std::uint8_t { expr, cell, all };
 struct PairDecl {
   Ident name;
   std::vector<Ident> params;
-  Shape result = Shape::unknown;  ///< as declared; unknown: inferred per call from the summand
+  Shape result = Shape::scalar;  ///< as declared
   SourceRange result_range;
   WithinKind within_kind = WithinKind::cell;
   ExprPtr within;  ///< when within_kind == expr

@@ -7,6 +7,8 @@
 namespace naut::ast {
 
 ExprPtr clone(const Expr& expr);
-inline ExprPtr clone(const ExprPtr& expr) { return expr ? clone(*expr) : nullptr; }
+inline ExprPtr clone(const ExprPtr& expr) {
+  return expr ? clone(*expr) : nullptr;
+}
 
 }  // namespace naut::ast

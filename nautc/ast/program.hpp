@@ -18,34 +18,34 @@ struct ConstValue {
 };
 
 enum class SymbolKind : std::uint8_t {
-  const_,      ///< folded; Symbol::value is set
-  param,       ///< overridable global; Symbol::value holds the default when it folds
-  var,         ///< global mutable (dt is one)
-  field,       ///< per particle
-  builtin,     ///< r id gid t pi e_x e_y e_z and pair-body names r_ij d_ij n_ij
-  kernel,      ///< a kernel name; Symbol::value holds its kernel id (see sema/kernels.hpp)
-  let,         ///< a `let` of a pair instance
-  module,      ///< a `use`d module name (only for qualified lookup)
+  const_,   ///< folded; Symbol::value is set
+  param,    ///< overridable global; Symbol::value holds the default when it folds
+  var,      ///< global mutable (dt is one)
+  field,    ///< per particle
+  builtin,  ///< r id gid t pi e_x e_y e_z and pair-body names r_ij d_ij n_ij
+  kernel,   ///< a kernel name; Symbol::value holds its kernel id (see sema/kernels.hpp)
+  let,      ///< a `let` of a pair instance
+  module,   ///< a `use`d module name (only for qualified lookup)
 };
 
 struct Symbol {
-  std::string name;       ///< as referenced in the case ("dem.E0" for a module's symbol)
+  std::string name;  ///< as referenced in the case ("dem.E0" for a module's symbol)
   SymbolKind kind = SymbolKind::var;
-  Type type;              ///< shape and locality
-  SourceRange decl;       ///< where it was declared (empty for built-ins)
+  Type type;         ///< shape and locality
+  SourceRange decl;  ///< where it was declared (empty for built-ins)
   std::optional<ConstValue> value;
   const Expr* init = nullptr;  ///< initial value (var, param, field)
   bool antisymmetric = false;  ///< fields only
   bool implicit = false;       ///< declared by the compiler (e.g. default `var dt`)
   bool used = false;
-  bool written = false;        ///< assigned by an equation
+  bool written = false;  ///< assigned by an equation
 };
 
 /// A `pair` call with its parameters substituted by the call's arguments: every per-particle
 /// leaf is a PairRef (field at i or j) or NameRef to r/id/gid at i; globals are NameRefs;
 /// `let`s become Symbols of kind let. Types are annotated.
 struct PairInstance {
-  int pair = -1;             ///< index into Program::pairs
+  int pair = -1;  ///< index into Program::pairs
   const Call* call = nullptr;
   struct Let {
     int symbol = -1;
@@ -53,10 +53,10 @@ struct PairInstance {
   };
   std::vector<Let> lets;
   WithinKind within_kind = WithinKind::cell;
-  ExprPtr within;            ///< radius, when within_kind == expr
+  ExprPtr within;  ///< radius, when within_kind == expr
   bool including_self = false;
-  ExprPtr sum;               ///< the summand
-  ExprPtr plus;              ///< per-particle term at i, may be null
+  ExprPtr sum;   ///< the summand
+  ExprPtr plus;  ///< per-particle term at i, may be null
   Type result;
 };
 

@@ -42,21 +42,31 @@ struct Type {
 /// "scalar", "vector", "matrix", "boolean" or "unknown" (for diagnostics).
 inline std::string shape_name(Shape s) {
   switch (s) {
-    case Shape::boolean: return "boolean";
-    case Shape::scalar: return "scalar";
-    case Shape::vector: return "vector";
-    case Shape::matrix: return "matrix";
-    default: return "unknown";
+    case Shape::boolean:
+      return "boolean";
+    case Shape::scalar:
+      return "scalar";
+    case Shape::vector:
+      return "vector";
+    case Shape::matrix:
+      return "matrix";
+    default:
+      return "unknown";
   }
 }
 
 inline std::string locality_name(Locality l) {
   switch (l) {
-    case Locality::constant: return "constant";
-    case Locality::param: return "parameter";
-    case Locality::global: return "global";
-    case Locality::per_particle: return "per-particle";
-    default: return "pair";
+    case Locality::constant:
+      return "constant";
+    case Locality::param:
+      return "parameter";
+    case Locality::global:
+      return "global";
+    case Locality::per_particle:
+      return "per-particle";
+    default:
+      return "pair";
   }
 }
 

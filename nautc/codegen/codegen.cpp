@@ -198,9 +198,12 @@ void emit_init(Gen& g) {
     const auto& sym = g.p.symbols[s];
     if (sym.kind != SymbolKind::var && sym.kind != SymbolKind::param) continue;
     std::string value;
-    if (sym.init) value = g.ex.emit_as(*sym.init, sym.type, global_ctx(true));
-    else if (sym.value) value = g.ex.const_value(*sym.value);
-    else value = sym.name == "dt" ? "0.001" : "0.0";
+    if (sym.init)
+      value = g.ex.emit_as(*sym.init, sym.type, global_ctx(true));
+    else if (sym.value)
+      value = g.ex.const_value(*sym.value);
+    else
+      value = sym.name == "dt" ? "0.001" : "0.0";
     if (sym.kind == SymbolKind::param && sym.type.shape == Shape::scalar)
       value = fmt::format("s.param({}, {})", cpp_string(sym.name), value);
     g.line_directive(sym.decl);
@@ -234,8 +237,10 @@ void emit_domain(Gen& g) {
   const auto* list = b ? std::get_if<ast::VectorLit>(&b->node) : nullptr;
   for (int a = 0; a < g.p.dimensions; ++a) {
     std::string v = "nrt::Boundary::cutoff";
-    if (list && a < static_cast<int>(list->elems.size())) v = boundary_name(*list->elems[a]);
-    else if (b && !list) v = boundary_name(*b);
+    if (list && a < static_cast<int>(list->elems.size()))
+      v = boundary_name(*list->elems[a]);
+    else if (b && !list)
+      v = boundary_name(*b);
     g.w.line(fmt::format("ci.domain.boundary[{}] = {};", a, v));
   }
 }

@@ -19,7 +19,9 @@ using Where = ExprContext::Where;
 
 namespace {
 
-std::string builtin_name(const Call& c) { return c.builtin.empty() ? c.callee : c.builtin; }
+std::string builtin_name(const Call& c) {
+  return c.builtin.empty() ? c.callee : c.builtin;
+}
 
 std::string literal(double v) {
   std::string s = cpp_double(v);
@@ -28,11 +30,11 @@ std::string literal(double v) {
 
 const std::set<std::string>& plain_functions() {
   static const std::set<std::string> names = {
-      "abs",   "sqrt",   "cbrt",      "exp",   "log",   "log10",     "sin",  "cos",   "tan",
-      "asin",  "acos",   "atan",      "sinh",  "cosh",  "tanh",      "floor", "ceil", "round",
-      "sign",  "atan2",  "pow",       "min",   "max",   "clamp",     "mod",  "dot",   "cross",
-      "perp",  "norm",   "normalize", "outer", "emul",  "ediv",      "transpose",     "trace",
-      "det",   "inverse"};
+      "abs",  "sqrt",      "cbrt",  "exp",   "log",    "log10",     "sin",   "cos",
+      "tan",  "asin",      "acos",  "atan",  "sinh",   "cosh",      "tanh",  "floor",
+      "ceil", "round",     "sign",  "atan2", "pow",    "min",       "max",   "clamp",
+      "mod",  "dot",       "cross", "perp",  "norm",   "normalize", "outer", "emul",
+      "ediv", "transpose", "trace", "det",   "inverse"};
   return names;
 }
 
@@ -44,10 +46,14 @@ ExprEmitter::ExprEmitter(const lower::LoopProgram& lp) : lp_(lp), p_(*lp.program
 
 std::string ExprEmitter::value_type(const Type& t) const {
   switch (t.shape) {
-    case Shape::vector: return "V";
-    case Shape::matrix: return "M";
-    case Shape::boolean: return "bool";
-    default: return "double";
+    case Shape::vector:
+      return "V";
+    case Shape::matrix:
+      return "M";
+    case Shape::boolean:
+      return "bool";
+    default:
+      return "double";
   }
 }
 
@@ -68,9 +74,15 @@ std::string ExprEmitter::global(int s) const {
   return "G." + mangle("g_", p_.symbols[s].name);
 }
 
-std::string ExprEmitter::constant(int s) const { return mangle("c_", p_.symbols[s].name); }
-std::string ExprEmitter::let(int s) const { return mangle("l_", p_.symbols[s].name); }
-std::string ExprEmitter::buffer(int s) const { return "S." + mangle("b_", p_.symbols[s].name); }
+std::string ExprEmitter::constant(int s) const {
+  return mangle("c_", p_.symbols[s].name);
+}
+std::string ExprEmitter::let(int s) const {
+  return mangle("l_", p_.symbols[s].name);
+}
+std::string ExprEmitter::buffer(int s) const {
+  return "S." + mangle("b_", p_.symbols[s].name);
+}
 
 std::string ExprEmitter::const_value(const ast::ConstValue& v) const {
   const int d = v.type.dim;
@@ -114,20 +126,25 @@ std::string ExprEmitter::particle_value(int s, const char* index, const ExprCont
   return a;
 }
 
-std::string ExprEmitter::name_ref(int s, const std::string& spelled,
-                                  const ExprContext& ctx) const {
+std::string ExprEmitter::name_ref(int s, const std::string& spelled, const ExprContext& ctx) const {
   assert(s >= 0 && "internal compiler error: unresolved name in codegen");
   const ast::Symbol& sym = p_.symbols[s];
   switch (sym.kind) {
-    case SymbolKind::field: return particle_value(s, "i", ctx);
+    case SymbolKind::field:
+      return particle_value(s, "i", ctx);
     case SymbolKind::var:
       if (sym.name == "dt") return ctx.user_dt ? "G.dt" : "s.dt";
       return global(s);
-    case SymbolKind::param: return global(s);
-    case SymbolKind::const_: return constant(s);
-    case SymbolKind::let: return let(s);
-    case SymbolKind::kernel: return std::to_string(static_cast<int>(sym.value->scalar()));
-    default: break;
+    case SymbolKind::param:
+      return global(s);
+    case SymbolKind::const_:
+      return constant(s);
+    case SymbolKind::let:
+      return let(s);
+    case SymbolKind::kernel:
+      return std::to_string(static_cast<int>(sym.value->scalar()));
+    default:
+      break;
   }
   const std::string& n = sym.name;
   if (n == "r" || n == "id" || n == "gid") return particle_value(s, "i", ctx);
@@ -188,8 +205,8 @@ std::string ExprEmitter::binary(const ast::Binary& b, const ExprContext& ctx) co
       return fmt::format("nrt::ipow({}, {})", l, static_cast<int>(v));
     return fmt::format("nrt::pow({}, {})", l, emit(x, ctx));
   }
-  static const char* const ops[] = {"+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=",
-                                    "&&", "||"};
+  static const char* const ops[] = {
+      "+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "&&", "||"};
   return fmt::format("({} {} {})", l, ops[static_cast<int>(b.op)], emit(*b.rhs, ctx));
 }
 
@@ -199,7 +216,8 @@ std::string ExprEmitter::vector_lit(const Expr& e, const ast::VectorLit& v,
   for (std::size_t k = 0; k < v.elems.size(); ++k) {
     if (k) s += ", ";
     const Expr& el = *v.elems[k];
-    if (const auto* row = std::get_if<ast::VectorLit>(&el.node); row && e.type.shape == Shape::matrix) {
+    if (const auto* row = std::get_if<ast::VectorLit>(&el.node);
+        row && e.type.shape == Shape::matrix) {
       s += "{";
       for (std::size_t c = 0; c < row->elems.size(); ++c)
         s += (c ? ", " : "") + emit(*row->elems[c], ctx);
@@ -215,7 +233,8 @@ std::string ExprEmitter::emit(const Expr& e, const ExprContext& ctx) const {
   using namespace ast;
   if (const auto* n = std::get_if<NumberLit>(&e.node)) return literal(n->value);
   if (const auto* b = std::get_if<BoolLit>(&e.node)) return b->value ? "true" : "false";
-  if (const auto* n = std::get_if<NameRef>(&e.node)) return name_ref(lower::symbol_of(p_, e), n->name, ctx);
+  if (const auto* n = std::get_if<NameRef>(&e.node))
+    return name_ref(lower::symbol_of(p_, e), n->name, ctx);
   if (const auto* pr = std::get_if<PairRef>(&e.node)) {
     const int s = lower::symbol_of(p_, e);
     if (!lower::is_particle_symbol(p_, s)) return name_ref(s, pr->name, ctx);
@@ -251,9 +270,12 @@ std::string ExprEmitter::call(const Expr& e, const Call& c, const ExprContext& c
     case CallKind::function:
       assert(c.expansion && "internal compiler error: fn call without expansion");
       return emit_as(*c.expansion, e.type, ctx);
-    case CallKind::pair: return pair_call(c, ctx);
-    case CallKind::reduction: return reduction_call(c, ctx);
-    default: return builtin(e, c, ctx);
+    case CallKind::pair:
+      return pair_call(c, ctx);
+    case CallKind::reduction:
+      return reduction_call(c, ctx);
+    default:
+      return builtin(e, c, ctx);
   }
 }
 

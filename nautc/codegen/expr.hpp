@@ -46,7 +46,7 @@ class ExprEmitter {
   std::string let(int symbol) const;            ///< l_x
   std::string sum_local(int id) const { return numbered("s", id); }
   std::string sum_array(int id) const { return numbered("S.s", id); }
-  std::string buffer(int symbol) const;         ///< S.b_x
+  std::string buffer(int symbol) const;  ///< S.b_x
   std::string reduction(int id) const { return numbered("red", id); }
   /// prefix followed by the number (e.g. "s3").
   static std::string numbered(const char* prefix, int id) {

@@ -59,8 +59,8 @@ void emit_field_init(Gen& g, int s, const std::vector<int>& snapshot_sets) {
   g.w.open("for (int i = 0; i < s.n; ++i) {");
   for (int k : snapshot_sets)
     g.w.line(fmt::format("if (from{0} && set{0}.contains(i)) continue;", k));
-  const std::string value =
-      sym.init ? g.ex.emit_as(*sym.init, sym.type, particle_ctx()) : g.ex.value_type(sym.type) + "{}";
+  const std::string value = sym.init ? g.ex.emit_as(*sym.init, sym.type, particle_ctx())
+                                     : g.ex.value_type(sym.type) + "{}";
   g.w.line(fmt::format("{}[i] = {};", g.ex.field_array(s), value));
   g.w.close();
   g.w.close();
@@ -75,14 +75,15 @@ void emit_radius_checks(Gen& g) {
     ExprContext c = particle_ctx();
     std::string radius = g.ex.emit(*inst.within, c);
     if (per_particle)  // the largest radius of a particle with itself: R[i] + R[j] at j = i
-      radius = fmt::format("nrt::reduce_max(s.n, [&](int i) {{ const int j = i; (void)j; return {}; }})",
-                           radius);
+      radius = fmt::format(
+          "nrt::reduce_max(s.n, [&](int i) {{ const int j = i; (void)j; return {}; }})", radius);
     std::string name = inst.call ? inst.call->callee : std::string("pair");
     g.w.open("{");
     g.w.line("const double radius = " + radius + ";");
     g.w.line("double cell = s.info().domain.cell[0];");
-    g.w.line(fmt::format("for (int a = 1; a < {}; ++a) cell = nrt::min(cell, s.info().domain.cell[a]);",
-                         g.p.dimensions));
+    g.w.line(
+        fmt::format("for (int a = 1; a < {}; ++a) cell = nrt::min(cell, s.info().domain.cell[a]);",
+                    g.p.dimensions));
     g.w.line(fmt::format(
         "if (radius > cell) s.setup_error(std::string({}) + \": interaction radius \" + "
         "std::to_string(radius) + \" exceeds the cell size \" + std::to_string(cell));",
@@ -105,8 +106,10 @@ void emit_create(Gen& g) {
   for (std::size_t k = 0; k < g.p.particle_sets.size(); ++k) {
     const auto* d = g.p.particle_sets[k];
     emit_set(g, *d, static_cast<int>(k));
-    if (d->source == ast::SetSource::snapshot) snapshot_sets.push_back(static_cast<int>(k));
-    else g.w.line(fmt::format("(void)set{};", k));
+    if (d->source == ast::SetSource::snapshot)
+      snapshot_sets.push_back(static_cast<int>(k));
+    else
+      g.w.line(fmt::format("(void)set{};", k));
   }
   g.w.line("if (s.has_error()) return;");
   for (int s = 0; s < static_cast<int>(g.p.symbols.size()); ++s)
@@ -124,7 +127,9 @@ void emit_output_interval(Gen& g) {
   g.w.blank();
   g.w.line("// Re-evaluated after every output.");
   g.w.open("double Case::output_interval(const nrt::State<Case>& s) {");
+  g.w.line("const auto& P = s.p;");
   g.w.line("const auto& G = s.g;");
+  g.w.line("(void)P;");
   g.w.line("(void)G;");
   if (g.p.output && g.p.output->every) {
     ExprContext c;

@@ -1,6 +1,7 @@
 // Case::step: the stages of the loop IR as plain OpenMP loops (runtime/API.md "Neighbours").
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cassert>
 #include <map>
 #include <set>
@@ -82,15 +83,21 @@ class LoopWriter {
                        : loop_.kind == LoopKind::cells ? "neighbour pass"
                                                        : "all-pairs pass";
     std::string h = fmt::format("// ---- loop {} ({}", number_, kind);
-    if (!loop_.sums.empty()) h += fmt::format(", {} pair sum{}", loop_.sums.size(),
-                                              loop_.sums.size() > 1 ? "s" : "");
-    if (!lines.empty()) h += "): " + comment_text(lines);
-    else h += ")";
+    if (!loop_.sums.empty())
+      h += fmt::format(", {} pair sum{}", loop_.sums.size(), loop_.sums.size() > 1 ? "s" : "");
+    if (!lines.empty())
+      h += "): " + comment_text(lines);
+    else
+      h += ")";
     return h;
   }
 
   void prologue() {
     Writer& w = g_.w;
+    bool stores = false;
+    for (const auto& s : loop_.sums) stores = stores || s.stored;
+    if (loop_.kind == LoopKind::all_pairs && stores && g_.lp.has_pairs)
+      w.line("s.neighbours();  // sort now: a later pass must not reorder the stored sums");
     if (loop_.kind == LoopKind::cells) {
       w.line("const auto& nb = s.neighbours();");
       for (int f : loop_.refresh)
@@ -112,22 +119,24 @@ class LoopWriter {
     Writer& w = g_.w;
     bool need_cell = false, pair_dependent = false;
     std::vector<std::string> global;
+    std::map<std::string, std::string> named;  // radius expression -> its variable
     for (const auto& s : loop_.sums) {
       const auto& in = inst(s);
       if (in.within_kind == ast::WithinKind::cell) {
         need_cell = true;
-        global.push_back("cell_r");
-      } else if (in.within_kind == ast::WithinKind::expr && in.within) {
-        if (in.within->type.locality >= Locality::per_particle) {
-          pair_dependent = true;
-          continue;
-        }
-        ExprContext c;
-        w.line(fmt::format("const double R{} = {};", s.id, g_.ex.emit(*in.within, c)));
-        global.push_back(ExprEmitter::numbered("R", s.id));
+        radius_[s.id] = "cell_r";
+      } else if (in.within_kind == ast::WithinKind::expr && in.within &&
+                 in.within->type.locality < Locality::per_particle) {
+        const std::string text = g_.ex.emit(*in.within, ExprContext{});
+        auto [it, fresh] = named.emplace(text, ExprEmitter::numbered("R", s.id));
+        if (fresh) w.line(fmt::format("const double {} = {};", it->second, text));
+        radius_[s.id] = it->second;
       } else {
-        pair_dependent = true;  // within all: no bound
+        pair_dependent = true;  // per-pair radius or within all: no common bound
+        continue;
       }
+      if (std::find(global.begin(), global.end(), radius_[s.id]) == global.end())
+        global.push_back(radius_[s.id]);
     }
     if (need_cell) w.line("const double cell_r = " + cell_extreme(g_, "min") + ";");
     if (loop_.kind != LoopKind::cells) return;
@@ -160,29 +169,55 @@ class LoopWriter {
     if (loop_.kind == LoopKind::cells) w.line("if (!(d2 < reach2)) continue;");
     w.line("const double d_ij = std::sqrt(d2);");
     if (need_n) w.line("const V n_ij = d_ij > 0.0 ? r_ij / d_ij : V{};");
-    for (const auto& s : loop_.sums) sum_body(s);
+    // Consecutive sums with the same condition share one test (and the compiler their
+    // common subexpressions, e.g. a kernel gradient).
+    for (std::size_t k = 0; k < loop_.sums.size();) {
+      const std::string cond = condition(loop_.sums[k]);
+      std::size_t end = k + 1;
+      while (end < loop_.sums.size() && condition(loop_.sums[end]) == cond) ++end;
+      if (end == k + 1) {
+        sum_body(loop_.sums[k], cond);
+      } else {
+        w.open("if (" + cond + ") {");
+        for (std::size_t m = k; m < end; ++m) sum_body(loop_.sums[m], "");
+        w.close();
+      }
+      k = end;
+    }
     w.close();
     if (loop_.kind == LoopKind::cells) w.close();
     for (const auto& s : loop_.sums)
-      if (s.stored) w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
+      if (s.stored)
+        w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
   }
 
-  void sum_body(const lower::PairSum& s) {
+  /// When a pair counts: 0 < d_ij < radius (or every other particle), j == i with `including self`.
+  std::string condition(const lower::PairSum& s) const {
+    const auto& in = inst(s);
+    std::string cond;
+    if (in.within_kind == ast::WithinKind::all) {
+      cond = "j != i";
+    } else if (auto it = radius_.find(s.id); it != radius_.end()) {
+      cond = "d_ij > 0.0 && d_ij < " + it->second;
+    } else {
+      ExprContext c;
+      c.where = Where::pair;
+      cond = "d_ij > 0.0 && d_ij < " + g_.ex.emit(*in.within, c);
+    }
+    if (in.including_self)
+      cond = in.within_kind == ast::WithinKind::all ? "true" : "j == i || (" + cond + ")";
+    return cond;
+  }
+
+  /// One sum's lets and accumulation, under `if (cond)` (or a plain block when cond is "").
+  void sum_body(const lower::PairSum& s, const std::string& cond) {
     Writer& w = g_.w;
     const auto& in = inst(s);
     ExprContext c;
     c.where = Where::pair;
-    std::string cond;
-    if (in.within_kind == ast::WithinKind::all) cond = "j != i";
-    else if (in.within_kind == ast::WithinKind::cell) cond = "d_ij > 0.0 && d_ij < cell_r";
-    else if (in.within->type.locality >= Locality::per_particle)
-      cond = "d_ij > 0.0 && d_ij < " + g_.ex.emit(*in.within, c);
-    else cond = fmt::format("d_ij > 0.0 && d_ij < R{}", s.id);
-    if (in.including_self) cond = in.within_kind == ast::WithinKind::all ? "true"
-                                                                         : "j == i || (" + cond + ")";
     g_.line_directive(in.sum ? in.sum->range : SourceRange{});
-    const std::string name = in.call ? in.call->callee : "pair";
-    w.open(fmt::format("if ({}) {{  // {}", cond, comment_text(name)));
+    const std::string name = comment_text(in.call ? in.call->callee : "pair");
+    w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
     for (const auto& l : in.lets) {
       const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
       w.line(fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
@@ -228,9 +263,10 @@ class LoopWriter {
     w.open("if (bad != 0u) {");
     for (std::size_t k = 0; k < loop_.body.size(); ++k) {
       const Assign& a = loop_.body[k];
-      w.line(fmt::format("if ((bad & {:#x}u) != 0u && !s.finite({}, {}, {})) return nrt::Status::failed;",
-                         1u << k, g_.ex.field_array(a.symbol), cpp_string(g_.message_label(a)),
+      w.line(fmt::format("if ((bad & {:#x}u) != 0u && !s.finite({}, {}, {}))", 1u << k,
+                         g_.ex.field_array(a.symbol), cpp_string(g_.message_label(a)),
                          cpp_string(g_.p.symbols[a.symbol].name)));
+      w.line("  return nrt::Status::failed;");
     }
     w.close();
   }
@@ -239,6 +275,7 @@ class LoopWriter {
   const Loop& loop_;
   int number_;
   std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
+  std::map<int, std::string> radius_;   ///< sum id -> the variable holding its radius
 };
 
 void write_global(Gen& g, const lower::GlobalSet& gs) {
@@ -252,7 +289,8 @@ void write_global(Gen& g, const lower::GlobalSet& gs) {
   g.w.open("{  // " + g.source_comment(eq.range));
   if (eq.where) g.w.open(fmt::format("if ({}) {{", g.ex.emit(*eq.where, c)));
   const std::string target = g.ex.global(a.symbol);
-  g.w.line(fmt::format("const {} v = {};", g.ex.value_type(a.type), g.ex.emit_as(*eq.rhs, a.type, c)));
+  g.w.line(
+      fmt::format("const {} v = {};", g.ex.value_type(a.type), g.ex.emit_as(*eq.rhs, a.type, c)));
   g.w.line(fmt::format("if (!s.finite_global(v, {}, {})) return nrt::Status::failed;",
                        cpp_string(g.message_label(a)), cpp_string(g.p.symbols[a.symbol].name)));
   if (a.history) g.w.line(fmt::format("{} = {};", g.ex.history(a.symbol), target));
@@ -286,8 +324,7 @@ void emit_scratch(Gen& g) {
     const auto* l = std::get_if<Loop>(&st);
     if (!l) continue;
     for (const auto& s : l->sums)
-      if (s.stored)
-        g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
+      if (s.stored) g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
     for (const auto& a : l->body)
       if (a.buffered && buffers.insert(a.symbol).second)
         g.w.line(fmt::format("std::vector<{}> {};", g.ex.value_type(a.type),
@@ -319,7 +356,8 @@ void emit_step(Gen& g) {
     } else if (const auto* r = std::get_if<lower::Reduce>(&st)) {
       write_reduce(g, *r);
     } else {
-      g.w.line("s.moved();  // r was written: confine now; the cell list is rebuilt when next used");
+      g.w.line(
+          "s.moved();  // r was written: confine now; the cell list is rebuilt when next used");
     }
   }
   g.w.line("return nrt::Status::ok;");

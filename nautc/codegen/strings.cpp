@@ -14,14 +14,26 @@ std::string cpp_string(std::string_view s) {
   for (char ch : s) {
     const auto c = static_cast<unsigned char>(ch);
     switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '?': out += "\\?"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '?':
+        out += "\\?";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
       default:
-        if (c < 0x20 || c >= 0x7f) out += fmt::format("\\{:03o}", c);  // 3 digits: never merges
-        else out += ch;
+        if (c < 0x20 || c >= 0x7f)
+          out += fmt::format("\\{:03o}", c);  // 3 digits: never merges
+        else
+          out += ch;
     }
   }
   return out + "\"";
@@ -82,9 +94,12 @@ std::string comment_text(std::string_view s, std::size_t max) {
       out += "...";
       break;
     }
-    if (c == '\\') out += '/';
-    else if (c < 0x20 || c >= 0x7f) out += ' ';
-    else out += ch;
+    if (c == '\\')
+      out += '/';
+    else if (c < 0x20 || c >= 0x7f)
+      out += ' ';
+    else
+      out += ch;
   }
   while (!out.empty() && out.back() == ' ') out.pop_back();
   return out;

@@ -21,9 +21,15 @@ void Diagnostics::add(Severity s, SourceRange range, std::string message) {
   diags_.push_back({s, range, std::move(message)});
 }
 
-void Diagnostics::error(SourceRange r, std::string m) { add(Severity::error, r, std::move(m)); }
-void Diagnostics::warning(SourceRange r, std::string m) { add(Severity::warning, r, std::move(m)); }
-void Diagnostics::note(SourceRange r, std::string m) { add(Severity::note, r, std::move(m)); }
+void Diagnostics::error(SourceRange r, std::string m) {
+  add(Severity::error, r, std::move(m));
+}
+void Diagnostics::warning(SourceRange r, std::string m) {
+  add(Severity::warning, r, std::move(m));
+}
+void Diagnostics::note(SourceRange r, std::string m) {
+  add(Severity::note, r, std::move(m));
+}
 
 void Diagnostics::error_at_file(const std::string& path, std::string message) {
   add(Severity::error, {}, (path.empty() ? "nautc" : path) + "\x1f" + std::move(message));
@@ -31,9 +37,12 @@ void Diagnostics::error_at_file(const std::string& path, std::string message) {
 
 static const char* severity_word(Severity s) {
   switch (s) {
-    case Severity::error: return "error";
-    case Severity::warning: return "warning";
-    default: return "note";
+    case Severity::error:
+      return "error";
+    case Severity::warning:
+      return "warning";
+    default:
+      return "note";
   }
 }
 
@@ -78,6 +87,8 @@ std::string Diagnostics::render() const {
   return out;
 }
 
-void Diagnostics::print(std::ostream& out) const { out << render(); }
+void Diagnostics::print(std::ostream& out) const {
+  out << render();
+}
 
 }  // namespace naut

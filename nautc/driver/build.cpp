@@ -73,33 +73,28 @@ std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions&
   return f;
 }
 
-int build_executable(const std::string& source, const std::string& out_path,
-                     const Layout& layout, const BuildOptions& opts, std::ostream& err) {
-  const std::vector<std::string> flags = compile_flags(layout, opts);
-  const std::vector<std::string> version_cmd = {flags.front(), "--version"};
-  const std::string version = program_output(version_cmd);
-  const std::string key = digest({source, join(flags), version, file_identity(layout.libnrt),
-                                  headers_identity(layout)});
-  const std::string root = cache_root();
-  const std::string entry = root + "/" + key;
-  const std::string cached_exe = entry + "/case";
-  if (::access(cached_exe.c_str(), X_OK) == 0) {
-    if (opts.verbose) err << "nautc: cache hit: " << cached_exe << "\n";
-    std::string e = copy_file_atomic(cached_exe, out_path);
-    if (!e.empty()) {
-      err << "nautc: error: " << e << "\n";
-      return 1;
-    }
-    return 0;
-  }
-  if (std::string e = make_directories(entry); !e.empty()) {
-    err << "nautc: error: " << e << "\n";
-    return 3;
-  }
+namespace {
+
+/// Where this build's files go: the cache entry, or (cache not writable) a private temporary
+/// directory that is not reused.
+std::string work_dir(const std::string& key, bool verbose, std::ostream& err) {
+  const std::string entry = cache_root() + "/" + key;
+  if (make_directories(entry).empty()) return entry;
+  char tmpl[] = "/tmp/nautc-build-XXXXXX";
+  const char* dir = ::mkdtemp(tmpl);
+  if (verbose)
+    err << "nautc: the cache '" << cache_root() << "' is not writable; building in "
+        << (dir ? dir : "?") << "\n";
+  return dir ? dir : "";
+}
+
+/// Compiles `source` in `dir` into `dir`/case; returns an exit code (0 ok).
+int compile_in(const std::string& dir, const std::string& source,
+               const std::vector<std::string>& flags, const Layout& layout,
+               const BuildOptions& opts, std::ostream& err) {
   const std::string tag = std::to_string(::getpid());
-  const std::string src = entry + "/case.cpp";
-  const std::string tmp_exe = entry + "/case.tmp." + tag;
-  const std::string log = entry + "/compile.log";
+  const std::string src = dir + "/case.cpp", tmp_exe = dir + "/case.tmp." + tag;
+  const std::string log = dir + "/compile.log", log_tmp = log + "." + tag;
   if (std::string e = write_file_atomic(src, source); !e.empty()) {
     err << "nautc: error: " << e << "\n";
     return 3;
@@ -109,7 +104,6 @@ int build_executable(const std::string& source, const std::string& out_path,
                          "-L/usr/lib/x86_64-linux-gnu/hdf5/serial", "-lhdf5", "-lm"});
   if (opts.verbose) err << "nautc: cache miss: compiling: " << join(cmd) << "\n";
   const auto start = std::chrono::steady_clock::now();
-  const std::string log_tmp = log + "." + tag;
   RunResult rr = run_program(cmd, log_tmp);
   std::error_code ec;
   fs::rename(log_tmp, log, ec);
@@ -122,21 +116,51 @@ int build_executable(const std::string& source, const std::string& out_path,
     fs::remove(tmp_exe, ec);
     return report_ice(log, err);
   }
-  fs::rename(tmp_exe, cached_exe, ec);
+  fs::rename(tmp_exe, dir + "/case", ec);
   if (ec) {
-    err << "nautc: error: cannot write '" << cached_exe << "': " << ec.message() << "\n";
+    err << "nautc: error: cannot write '" << dir << "/case': " << ec.message() << "\n";
     return 3;
   }
-  if (opts.verbose) {
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    err << "nautc: compiled in " << s << " s\n";
-  }
-  if (std::string e = copy_file_atomic(cached_exe, out_path); !e.empty()) {
+  if (opts.verbose)
+    err << "nautc: compiled in "
+        << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+        << " s\n";
+  return 0;
+}
+
+int deliver(const std::string& exe, const std::string& out_path, std::ostream& err) {
+  if (std::string e = copy_file_atomic(exe, out_path); !e.empty()) {
     err << "nautc: error: " << e << "\n";
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int build_executable(const std::string& source, const std::string& out_path, const Layout& layout,
+                     const BuildOptions& opts, std::ostream& err) {
+  const std::vector<std::string> flags = compile_flags(layout, opts);
+  const std::string version = program_output({flags.front(), "--version"});
+  const std::string key = digest(
+      {source, join(flags), version, file_identity(layout.libnrt), headers_identity(layout)});
+  const std::string cached_exe = cache_root() + "/" + key + "/case";
+  if (::access(cached_exe.c_str(), X_OK) == 0) {
+    if (opts.verbose) err << "nautc: cache hit: " << cached_exe << "\n";
+    return deliver(cached_exe, out_path, err);
+  }
+  const std::string dir = work_dir(key, opts.verbose, err);
+  if (dir.empty()) {
+    err << "nautc: error: cannot create a build directory\n";
+    return 3;
+  }
+  if (int code = compile_in(dir, source, flags, layout, opts, err); code != 0) return code;
+  const int code = deliver(dir + "/case", out_path, err);
+  if (dir.rfind("/tmp/nautc-build-", 0) == 0) {  // not a cache entry: nothing to keep
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  return code;
 }
 
 }  // namespace naut::driver

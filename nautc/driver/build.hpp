@@ -22,13 +22,13 @@ struct BuildOptions {
   bool native = true;     ///< -march=native
   bool debug = false;     ///< -g (and -O0 unless an --opt was given)
   bool opt_given = false;
-  bool verbose = false;   ///< say on stderr whether the cache hit and what ran
+  bool verbose = false;  ///< say on stderr whether the cache hit and what ran
 };
 
 /// The compiler command (without source and output): what the cache key is made of.
 std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions& opts);
 
-int build_executable(const std::string& source, const std::string& out_path,
-                     const Layout& layout, const BuildOptions& opts, std::ostream& err);
+int build_executable(const std::string& source, const std::string& out_path, const Layout& layout,
+                     const BuildOptions& opts, std::ostream& err);
 
 }  // namespace naut::driver

@@ -27,14 +27,26 @@ std::string generate(const FrontEnd& fe, const CompileArgs& a) {
   co.source_name = std::filesystem::path(a.input).filename().string();
   co.line_directives = a.line_directives;
   std::error_code ec;
-  const auto dir = std::filesystem::weakly_canonical(std::filesystem::absolute(parent_dir(a.input)), ec);
+  const auto dir =
+      std::filesystem::weakly_canonical(std::filesystem::absolute(parent_dir(a.input)), ec);
   co.source_dir = ec ? parent_dir(a.input) : dir.string();
   return generate_cpp(fe.loops, fe.sources, co);
+}
+
+/// True (with a message) when `out` names the case file itself.
+bool overwrites_input(const std::string& input, const std::string& out, std::ostream& err) {
+  std::error_code ec;
+  if (out.empty() || !std::filesystem::equivalent(input, out, ec)) return false;
+  err << "nautc: error: refusing to overwrite the case file '" << input << "' with '" << out
+      << "'\n";
+  return true;
 }
 
 }  // namespace
 
 int compile_command(const CompileArgs& a, std::ostream& err) {
+  if (overwrites_input(a.input, a.output, err) || overwrites_input(a.input, a.emit_cpp, err))
+    return 1;
   const Layout layout = find_layout();
   FrontEndOptions fo;
   fo.lib_dir = layout.lib_dir;
@@ -95,8 +107,7 @@ int import_command(const std::string& path, const std::string& out, std::ostream
     if (ok) text = ast::print_module(module);
   });
   err << diags.render();
-  for (const auto& e : rep.entries)
-    err << path << ":" << e.line << ": note: " << e.text << "\n";
+  for (const auto& e : rep.entries) err << path << ":" << e.line << ": note: " << e.text << "\n";
   if (!ok) return 1;
   if (out.empty()) {
     out_stream << text;

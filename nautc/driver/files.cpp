@@ -17,7 +17,9 @@ namespace naut::driver {
 namespace fs = std::filesystem;
 
 namespace {
-std::string reason(int err) { return std::strerror(err); }
+std::string reason(int err) {
+  return std::strerror(err);
+}
 }  // namespace
 
 ReadResult read_text_file(const std::string& path) {
@@ -134,7 +136,9 @@ std::string parent_dir(const std::string& path) {
   return p.empty() ? "." : p.string();
 }
 
-std::string file_stem(const std::string& path) { return fs::path(path).stem().string(); }
+std::string file_stem(const std::string& path) {
+  return fs::path(path).stem().string();
+}
 
 std::vector<std::string> list_files(const std::string& dir) {
   std::vector<std::string> out;

@@ -18,7 +18,7 @@ namespace naut::driver {
 struct FrontEndOptions {
   std::string lib_dir;  ///< `use` modules not found beside the case come from here
   bool fusion = true;
-  bool lower = true;    ///< false: stop after sema (`nautc check`)
+  bool lower = true;  ///< false: stop after sema (`nautc check`)
 };
 
 struct FrontEnd {

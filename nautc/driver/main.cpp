@@ -1,6 +1,7 @@
 // nautc: the Nauticle compiler's command line (see /work/shared/design/executable.md).
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <iostream>
 #include <string>
 
@@ -56,7 +57,8 @@ int run_compile(int argc, char** argv) {
   app.add_option("--emit-project", a.emit_project, "write a standalone CMake project to DIR");
   app.add_option("--opt", a.build.opt, "optimisation level (-O): 0, 1, 2, 3, s, fast, g")
       ->check(CLI::IsMember({"0", "1", "2", "3", "s", "fast", "g"}));
-  app.add_flag("--no-native", no_native, "do not compile for this machine's CPU (no -march=native)");
+  app.add_flag("--no-native", no_native,
+               "do not compile for this machine's CPU (no -march=native)");
   app.add_flag("--debug", a.build.debug, "build with debug information (-g; -O0 unless --opt)");
   app.add_flag("--no-fusion", no_fusion, "one loop per equation (no loop or pair-pass fusion)");
   app.add_flag("--no-line", no_line, "no #line directives back to the .ntl source");
@@ -85,6 +87,7 @@ int run_compile(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::signal(SIGPIPE, SIG_IGN);  // `nautc … 2>&1 | head` must not kill a build half-way
   if (argc >= 2) {
     const std::string sub = argv[1];
     if (sub == "check") return run_check(argc - 1, argv + 1);

@@ -76,8 +76,8 @@ std::string emit_project(const std::string& dir, const std::string& source, cons
     if (std::string e = copy_tree(runtime / sub, root / "runtime" / sub); !e.empty()) return e;
   fs::copy_file(runtime / "CMakeLists.txt", root / "runtime" / "CMakeLists.txt",
                 fs::copy_options::overwrite_existing, ec);
-  if (ec) return "cannot write '" + (root / "runtime" / "CMakeLists.txt").string() + "': " +
-                 ec.message();
+  if (ec)
+    return "cannot write '" + (root / "runtime" / "CMakeLists.txt").string() + "': " + ec.message();
   if (std::string e = write_file_atomic((root / (target + ".cpp")).string(), source); !e.empty())
     return e;
   return write_file_atomic((root / "CMakeLists.txt").string(), top_cmake(target, opts));

@@ -304,6 +304,11 @@ void Importer::convert_fields() {
     f.shape = ntl_shape(c->shape);
     f.init = as_value(std::move(*c), ctx_, d.value->range);
     if (!f.init) continue;
+    if (f.antisymmetric && symmetric_axes_ >= 2)
+      ctx_.note_once("antisymmetric", d.leaf->line,
+                     "field `" + s.xml_name +
+                         "` (symmetric=\"false\"): in corner cells mirrored twice the original "
+                         "flipped its sign once (a bug); .ntl flips it once per mirror");
     fields_.push_back({std::move(f), d.leaf->tag_range, d.leaf->comments});
   }
 }

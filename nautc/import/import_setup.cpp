@@ -195,6 +195,7 @@ ExprPtr Importer::convert_boundary(const Leaf& bnd) {
     }
     all_same = all_same && v == b->v[0];
     non_periodic = non_periodic || v != 0;
+    symmetric_axes_ += v == 1 ? 1 : 0;
     kinds.push_back(make_name(names[static_cast<int>(v)], bnd.value.whole()));
   }
   if (non_periodic && writes_r_)

@@ -100,6 +100,7 @@ class Importer {
   std::set<std::string> labels_;
   int dim_ = 0;
   bool writes_r_ = false;
+  int symmetric_axes_ = 0;
   ConvertContext ctx_;
 
   // the module's parts, in print order

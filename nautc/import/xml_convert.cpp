@@ -193,6 +193,11 @@ std::optional<Converted> Converter::divide(const OExpr& e, Converted a, Converte
 std::optional<Converted> Converter::elementwise(const OExpr& e, Converted a, Converted b) {
   const SourceRange& r = e.range;
   bool mul = e.op == ':';
+  if (!mul)
+    ctx_.note_once("%", r.line,
+                   "`%` (element-wise division) had no precedence in the original and broke "
+                   "inside brackets; imported with the precedence of `/`, as `ediv` (or `/` by a "
+                   "scalar)");
   if (a.shape == OShape::row || b.shape == OShape::row)
     return error(r, std::string("`") + e.op + "` of a transposed vector has no .ntl equivalent");
   if (b.shape == OShape::scalar || (mul && a.shape == OShape::scalar)) {

@@ -11,7 +11,6 @@
 /// no .ntl equivalent, a shape the original would reject) and nullopt. Uses of functions whose
 /// original behaviour differs (a bug the import fixes, say) add one report entry each.
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <set>
 #include <string>

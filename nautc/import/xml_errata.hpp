@@ -33,7 +33,7 @@ struct EquationText {
 /// Erratum 1 inside `e` (anywhere in the tree). `what` names the entry for the report.
 void fix_two_argument_if(OExpr& e, const std::string& what, ImportReport& report);
 
-/// Errata 2 and 3. `is_field(name)` tells whether an XML name is a field.
+/// Errata 2 and 3. `field_names` are the XML names of the fields.
 void fix_equation_errata(std::vector<EquationText>& eqs, ImportReport& report,
                          const std::vector<std::string>& field_names);
 

@@ -29,8 +29,8 @@ enum class TargetKind : std::uint8_t { field, position, var, dt };
 /// One equation, applied per particle (in a Loop) or globally (GlobalSet).
 struct Assign {
   const ast::Equation* eq = nullptr;
-  int index = 0;          ///< position in the step (0-based)
-  std::string label;      ///< the equation's name, else "line N"
+  int index = 0;      ///< position in the step (0-based)
+  std::string label;  ///< the equation's name, else "line N"
   TargetKind kind = TargetKind::field;
   int symbol = -1;        ///< Program::symbols index of the LHS
   Type type;              ///< the LHS type
@@ -40,11 +40,11 @@ struct Assign {
 
 /// One pair sum accumulated in a neighbour loop.
 struct PairSum {
-  int id = 0;                     ///< unique in the program: s<id>
-  int instance = -1;              ///< Program::pair_instances index
+  int id = 0;         ///< unique in the program: s<id>
+  int instance = -1;  ///< Program::pair_instances index
   const ast::Call* call = nullptr;
-  Type type;                      ///< the sum's value type (shape of the summand)
-  bool stored = false;            ///< kept in a scratch array (read by a later stage)
+  Type type;            ///< the sum's value type (shape of the summand)
+  bool stored = false;  ///< kept in a scratch array (read by a later stage)
 };
 
 enum class LoopKind : std::uint8_t { plain, cells, all_pairs };

@@ -15,20 +15,22 @@ using ast::CallKind;
 using ast::Expr;
 using ast::Program;
 using lower::Assign;
-using lower::Loop;
-using lower::LoopKind;
-using lower::LoopProgram;
-using lower::PairSum;
-using lower::TargetKind;
 using lower::equation_label;
 using lower::for_each_child;
 using lower::is_particle_symbol;
 using lower::is_qualified_name;
+using lower::Loop;
+using lower::LoopKind;
+using lower::LoopProgram;
+using lower::PairSum;
 using lower::symbol_of;
+using lower::TargetKind;
 
 constexpr std::size_t max_loop_equations = 32;  // one bit each in the generated NaN mask
 
-std::string builtin_name(const Call& c) { return c.builtin.empty() ? c.callee : c.builtin; }
+std::string builtin_name(const Call& c) {
+  return c.builtin.empty() ? c.callee : c.builtin;
+}
 
 /// Per-particle symbols read at i and at j, and globals read.
 struct Access {
@@ -86,7 +88,8 @@ class Lowerer {
       int s = symbol_of(p_, e);
       if (s < 0) return;
       const auto k = p_.symbols[s].kind;
-      if (is_particle_symbol(p_, s)) a.at_i.insert(s);
+      if (is_particle_symbol(p_, s))
+        a.at_i.insert(s);
       else if (k == ast::SymbolKind::var || k == ast::SymbolKind::param ||
                k == ast::SymbolKind::builtin)
         a.globals.insert(s);
@@ -185,8 +188,9 @@ class Lowerer {
                      is_qualified_name(p_, *c->args[arg]);
         if (!named || s < 0)
           diags_.error(c->args[arg]->range,
-                       "'" + b + "' needs a field or variable name here (it reads its value "
-                       "before the last assignment)");
+                       "'" + b +
+                           "' needs a field or variable name here (it reads its value "
+                           "before the last assignment)");
         else if (std::find(out_.history.begin(), out_.history.end(), s) == out_.history.end())
           out_.history.push_back(s);
       }
@@ -218,12 +222,15 @@ class Lowerer {
     assert(a.symbol >= 0 && "internal compiler error: unresolved equation target");
     const auto& sym = p_.symbols[a.symbol];
     a.type = sym.type;
-    if (a.symbol == out_.r_symbol) a.kind = TargetKind::position;
-    else if (eq.lhs.name == "dt") a.kind = TargetKind::dt;
-    else if (sym.kind == ast::SymbolKind::field) a.kind = TargetKind::field;
-    else a.kind = TargetKind::var;
-    a.history = std::find(out_.history.begin(), out_.history.end(), a.symbol) !=
-                out_.history.end();
+    if (a.symbol == out_.r_symbol)
+      a.kind = TargetKind::position;
+    else if (eq.lhs.name == "dt")
+      a.kind = TargetKind::dt;
+    else if (sym.kind == ast::SymbolKind::field)
+      a.kind = TargetKind::field;
+    else
+      a.kind = TargetKind::var;
+    a.history = std::find(out_.history.begin(), out_.history.end(), a.symbol) != out_.history.end();
     return a;
   }
 
@@ -273,7 +280,7 @@ class Lowerer {
     if (kind != LoopKind::plain && open_->kind != LoopKind::plain && kind != open_->kind)
       return false;
     for (int w : open_writes_)
-      if (h.sum_reads.reads(w)) return false;  // a sum of `a` would read a new value
+      if (h.sum_reads.reads(w)) return false;                // a sum of `a` would read a new value
     if (open_sum_reads_.at_j.count(a.symbol)) return false;  // the loop reads a's LHS at j
     return true;
   }
@@ -358,8 +365,10 @@ class Lowerer {
     if (loop.kind == LoopKind::cells) {
       out_.has_pairs = true;
       loop.reads_at_j.assign(sum_reads.at_j.begin(), sum_reads.at_j.end());
+      // r, id and gid of the ghosts are set by the rebuild itself.
       for (int s : loop.reads_at_j)
-        if (s != out_.r_symbol && !fresh_.count(s)) loop.refresh.push_back(s);
+        if (p_.symbols[s].kind == ast::SymbolKind::field && !fresh_.count(s))
+          loop.refresh.push_back(s);
       fresh_.insert(loop.refresh.begin(), loop.refresh.end());
     } else if (loop.kind == LoopKind::all_pairs) {
       loop.reads_at_j.assign(sum_reads.at_j.begin(), sum_reads.at_j.end());

@@ -69,8 +69,8 @@ inline bool is_particle_symbol(const ast::Program& p, int s) {
   if (s < 0) return false;
   const auto& sym = p.symbols[s];
   if (sym.kind == ast::SymbolKind::field) return true;
-  return sym.kind == ast::SymbolKind::builtin && (sym.name == "r" || sym.name == "id" ||
-                                                  sym.name == "gid");
+  return sym.kind == ast::SymbolKind::builtin &&
+         (sym.name == "r" || sym.name == "id" || sym.name == "gid");
 }
 
 /// The equation's name, else "line N" (how run-time messages identify it).

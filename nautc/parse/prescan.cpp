@@ -209,6 +209,14 @@ std::size_t Prescan::next_significant(std::size_t k) {
 
 void Prescan::newline(std::size_t k) {
   Tok& t = s_.toks[k];
+  if (levels_.size() == 1 && in_chunk_) {
+    std::size_t n = next_significant(k);
+    int nt = n < s_.toks.size() ? s_.toks[n].type : tok_eof;
+    if (nt == L::LBRACE || nt == L::PLUS) {
+      t.hidden = true;  // `step` / `{` on the next line, `}` / `plus E` on the next line
+      return;
+    }
+  }
   if (levels_.size() > 1) {
     std::size_t n = next_significant(k);
     int nt = n < s_.toks.size() ? s_.toks[n].type : tok_eof;

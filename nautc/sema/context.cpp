@@ -13,6 +13,16 @@ std::string key(char kind, SourceRange r, const std::string& message) {
          std::to_string(r.col) + ":" + std::to_string(r.end_line) + ":" +
          std::to_string(r.end_col) + ":" + message;
 }
+bool before(std::uint32_t l1, std::uint32_t c1, std::uint32_t l2, std::uint32_t c2) {
+  return l1 < l2 || (l1 == l2 && c1 < c2);
+}
+
+/// Whether `r` lies within `outer` (same file, start and end inside).
+bool inside(SourceRange r, SourceRange outer) {
+  return r.file == outer.file && !before(r.line, r.col, outer.line, outer.col) &&
+         !before(outer.end_line, outer.end_col, r.end_line, r.end_col);
+}
+
 }  // namespace
 
 bool Context::add(Severity s, SourceRange range, const std::string& message) {
@@ -21,6 +31,8 @@ bool Context::add(Severity s, SourceRange range, const std::string& message) {
   p.severity = s;
   p.range = range;
   p.message = message;
+  if (!calls_.empty() && !inside(range, calls_.back().first))
+    p.call.emplace(calls_.back().first, "in the call of '" + calls_.back().second + "' here");
   pending_.push_back(std::move(p));
   return true;
 }
@@ -64,6 +76,7 @@ void Context::flush() {
     else
       diags.warning(p.range, p.message);
     for (const auto& [r, m] : p.notes) diags.note(r, m);
+    if (p.call) diags.note(p.call->first, p.call->second);
   }
   pending_.clear();
 }

@@ -3,6 +3,7 @@
 /// (one per module) and side tables the passes fill for each other. Internal to sema.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -27,6 +28,7 @@ struct Entity {
 struct Scope {
   std::string name;                     ///< module name ("" for the case)
   std::vector<int> uses;                ///< indices into Program::modules, in `use` order
+  std::set<std::string> failed_uses;    ///< `use`d names that could not be loaded (reported)
   std::map<std::string, Entity> names;  ///< own declarations by their unqualified name
   std::string qualify(const std::string& n) const { return name.empty() ? n : name + "." + n; }
 };
@@ -73,6 +75,10 @@ class Context {
   bool warning(SourceRange range, const std::string& message);
   /// A note for the diagnostic reported last.
   void note(SourceRange range, const std::string& message);
+  /// While checking a fn expansion: errors reported outside the call's own range (in the fn
+  /// body) get a note pointing at the call.
+  void enter_call(const std::string& callee, SourceRange call) { calls_.push_back({call, callee}); }
+  void leave_call() { calls_.pop_back(); }
   /// An error about the whole file `path` (printed `PATH: error: …`).
   void error_at_file(const std::string& path, const std::string& message);
   /// Hands everything reported to `diags`, ordered by file and position (file-level errors
@@ -95,9 +101,11 @@ class Context {
     std::string message;
     std::string file;  ///< error_at_file's path
     std::vector<std::pair<SourceRange, std::string>> notes;
+    std::optional<std::pair<SourceRange, std::string>> call;  ///< printed after the notes
   };
   bool add(Severity s, SourceRange range, const std::string& message);
   std::vector<Pending> pending_;
+  std::vector<std::pair<SourceRange, std::string>> calls_;
   std::set<std::string> reported_;
   std::map<std::string, int, std::less<>> kernels_;
 };

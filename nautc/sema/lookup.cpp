@@ -101,7 +101,7 @@ int edit_distance(std::string_view a, std::string_view b) {
 
 std::string did_you_mean(std::string_view name, const std::vector<std::string>& candidates) {
   const int len = static_cast<int>(name.size());
-  const int limit = len <= 2 ? 1 : len <= 5 ? 2 : 3;
+  const int limit = std::clamp(len / 3, 1, 3);
   int best = limit + 1;
   std::string choice;
   for (const auto& c : candidates) {

@@ -41,13 +41,15 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-std::string quote(const std::string& s) { return "'" + s + "'"; }
+std::string quote(const std::string& s) {
+  return "'" + s + "'";
+}
 
 /// Runs `cmd` with the shell in `dir`, capturing stdout and stderr.
 Result run(const std::string& dir, const std::string& cmd, const std::string& env = "") {
   const std::string out = dir + "/.out", err = dir + "/.err";
-  const std::string full = "cd " + quote(dir) + " && " + env + " " + cmd + " >" + quote(out) +
-                           " 2>" + quote(err);
+  const std::string full =
+      "cd " + quote(dir) + " && " + env + " " + cmd + " >" + quote(out) + " 2>" + quote(err);
   const int status = std::system(full.c_str());
   Result r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -63,7 +65,8 @@ class E2E : public ::testing::Test {
     dir_ = work + "/" + info->name();
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    for (const auto& e : fs::directory_iterator(cases)) fs::copy(e.path(), dir_ + "/" + e.path().filename().string());
+    for (const auto& e : fs::directory_iterator(cases))
+      fs::copy(e.path(), dir_ + "/" + e.path().filename().string());
   }
 
   /// nautc with the shared cache.
@@ -255,7 +258,8 @@ void expect_same_outputs(const std::string& dir, const std::string& a, const std
   ASSERT_GE(fa.size(), 3u);
   for (const auto& f : fa) {
     if (fs::path(f).extension() != ".vtk") continue;
-    EXPECT_TRUE(slurp(dir + "/" + a + "/" + f) == slurp(dir + "/" + b + "/" + f)) << f << " differs";
+    EXPECT_TRUE(slurp(dir + "/" + a + "/" + f) == slurp(dir + "/" + b + "/" + f))
+        << f << " differs";
   }
 }
 
@@ -320,10 +324,10 @@ TEST_F(E2E, SecondBuildIsACacheHit) {
   EXPECT_THAT(second.err, Not(HasSubstr("compiling")));
   EXPECT_LT(std::chrono::duration<double>(t2 - t1).count(), 1.0);
   EXPECT_EQ(slurp(dir_ + "/a"), slurp(dir_ + "/b"));
-  ::testing::Test::RecordProperty(
-      "first_build_s", std::to_string(std::chrono::duration<double>(t1 - t0).count()));
-  ::testing::Test::RecordProperty(
-      "cache_hit_s", std::to_string(std::chrono::duration<double>(t2 - t1).count()));
+  ::testing::Test::RecordProperty("first_build_s",
+                                  std::to_string(std::chrono::duration<double>(t1 - t0).count()));
+  ::testing::Test::RecordProperty("cache_hit_s",
+                                  std::to_string(std::chrono::duration<double>(t2 - t1).count()));
 }
 
 TEST_F(E2E, CompilerFailureIsReportedAsAnInternalError) {
@@ -374,6 +378,11 @@ TEST_F(E2E, CheckReportsAndExitCodes) {
   Result notcompiled = nautc_run("bad.ntl -o bad");
   EXPECT_EQ(notcompiled.code, 1);
   EXPECT_FALSE(fs::exists(dir_ + "/bad"));
+  const std::string before = slurp(dir_ + "/free_fall.ntl");
+  Result self = nautc_run("free_fall.ntl -o free_fall.ntl");
+  EXPECT_EQ(self.code, 1);
+  EXPECT_THAT(self.err, HasSubstr("refusing to overwrite"));
+  EXPECT_EQ(slurp(dir_ + "/free_fall.ntl"), before);
 }
 
 TEST_F(E2E, VersionHelpAndEmitCpp) {

@@ -420,5 +420,25 @@ TEST(ImportCase, BugsOfTheOriginalAreReported) {
                                      "Wp22220, 0.1)"));
 }
 
+TEST(ImportCase, MoreBugsOfTheOriginalAreReported) {
+  Parts p;
+  p.domain =
+      "<minimum value=\"-10|-10\"/><maximum value=\"10|10\"/><cell_size value=\"0.1\"/>"
+      "<boundary value=\"symmetric|symmetric\"/>";
+  p.fields = "<u value=\"0|0\" symmetric=\"false\"/><w value=\"1|1\"/>";
+  p.equations = "<e value=\"u=u%w\"/>";
+  ImportResult r = import_parts(p);
+  ASSERT_TRUE(r.ok) << r.diagnostics;
+  std::string rep = report_lines(r.report);
+  EXPECT_THAT(rep, HasSubstr("11: field `u` (symmetric=\"false\"): in corner cells mirrored twice "
+                             "the original flipped its sign once (a bug); .ntl flips it once per "
+                             "mirror\n"));
+  EXPECT_THAT(rep, HasSubstr("14: `%` (element-wise division) had no precedence in the original "
+                             "and broke inside brackets; imported with the precedence of `/`, as "
+                             "`ediv` (or `/` by a scalar)\n"));
+  // r is not written: no note about particles leaving through the boundary
+  EXPECT_THAT(rep, Not(HasSubstr("wrapped particles")));
+}
+
 }  // namespace
 }  // namespace naut::test

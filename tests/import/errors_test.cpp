@@ -28,6 +28,15 @@ TEST(ImportErrors, MalformedXmlGivesPugixmlsPosition) {
             "case.xml:1:1: error: malformed XML: no document element found");
 }
 
+TEST(ImportErrors, PositionsAreRightAfterAByteOrderMark) {
+  Parts p;
+  p.constants = "<a value=\"nope\"/>";
+  EXPECT_EQ(first_line(errors_of("\xEF\xBB\xBF" + build(p))),
+            "case.xml:5:11: error: unknown name `nope`");
+  EXPECT_EQ(first_line(errors_of("\xEF\xBB\xBF<simulation>\n<case>\n</simulation>")),
+            "case.xml:3:3: error: malformed XML: start-end tags mismatch");
+}
+
 TEST(ImportErrors, WrongRootAndUnknownTags) {
   EXPECT_EQ(first_line(errors_of("<?xml version=\"1.0\"?>\n<case/>\n")),
             "case.xml:2:2: error: the top-level element is <case>, expected <simulation>");
@@ -109,8 +118,9 @@ TEST(ImportErrors, NumbersWhereNumbersAreRequired) {
 
 TEST(ImportErrors, OneDimensionalCasesAreRefused) {
   Parts p;
-  p.domain = "<minimum value=\"-10\"/><maximum value=\"10\"/><cell_size value=\"0.1\"/>"
-             "<boundary value=\"0\"/>";
+  p.domain =
+      "<minimum value=\"-10\"/><maximum value=\"10\"/><cell_size value=\"0.1\"/>"
+      "<boundary value=\"0\"/>";
   EXPECT_EQ(first_error(p),
             "case.xml:8:25: error: a 1-dimensional case: the importer translates 2- and "
             "3-dimensional cases only (in the original a 1-D position is a 1×1 tensor, "
@@ -272,6 +282,9 @@ TEST(ImportErrors, HostileNamesNeverReachTheOutputUnchecked) {
                                  "<#include value=\"1\"/></constants></workspace></case>"
                                  "</simulation>")),
             "case.xml:2:2: error: malformed XML: could not determine tag type");
+}
+
+TEST(ImportErrors, NothingFromTheXmlEndsACommentOrAStringEarly) {
   // Nothing from the XML can end a `//` comment of the output early.
   Parts inject;
   inject.variables = "<T value=\"0\"/><!-- a\xE2\x80\xA8step { } \x0c b -->";
@@ -279,8 +292,8 @@ TEST(ImportErrors, HostileNamesNeverReachTheOutputUnchecked) {
   ImportResult ir = run_import(build(inject));
   ASSERT_TRUE(ir.ok) << ir.diagnostics;
   for (const std::string& line : lines(ir.ntl))
-    EXPECT_TRUE(line.empty() || line.starts_with("//") || line.find("step {") == std::string::npos ||
-                line == "step {")
+    EXPECT_TRUE(line.empty() || line.starts_with("//") ||
+                line.find("step {") == std::string::npos || line == "step {")
         << line;
   EXPECT_EQ(ir.ntl.find('\r'), std::string::npos);
   EXPECT_EQ(ir.ntl.find('\x0c'), std::string::npos);

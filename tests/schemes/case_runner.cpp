@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -16,13 +17,21 @@ namespace naut::schemes {
 
 namespace {
 
+/// The test process's scratch directory, removed at exit (kept when NAUT_KEEP_TMP is set).
+struct WorkDir {
+  fs::path path;
+  WorkDir() : path(fs::temp_directory_path() / ("naut_schemes_" + std::to_string(::getpid()))) {
+    fs::create_directories(path);
+  }
+  ~WorkDir() {
+    std::error_code ec;
+    if (!std::getenv("NAUT_KEEP_TMP")) fs::remove_all(path, ec);
+  }
+};
+
 fs::path work_dir() {
-  static const fs::path dir = [] {
-    fs::path d = fs::temp_directory_path() / ("naut_schemes_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d;
-  }();
-  return dir;
+  static const WorkDir dir;
+  return dir.path;
 }
 
 /// Reads whitespace-separated tokens one at a time.
@@ -43,7 +52,10 @@ class Tokens {
     v = static_cast<long>(d);
     return true;
   }
-  void skip_line() { std::string rest; std::getline(in_, rest); }
+  void skip_line() {
+    std::string rest;
+    std::getline(in_, rest);
+  }
 
  private:
   std::istringstream in_;
@@ -150,7 +162,8 @@ std::string compile_case(const std::string& name) {
   const std::string cmd = std::string(NAUTC) + " " + source.string() + " -o " + exe.string();
   const int rc = shell(cmd, log);
   if (rc != 0 || !fs::exists(exe)) {
-    ADD_FAILURE() << "compiling " << source << " failed (exit " << rc << "):\n$ " << cmd << "\n" << log;
+    ADD_FAILURE() << "compiling " << source << " failed (exit " << rc << "):\n$ " << cmd << "\n"
+                  << log;
     return built[name] = "";
   }
   return built[name] = exe.string();
@@ -166,7 +179,8 @@ CaseRun run_case(const std::string& name, const std::string& args) {
   const std::string cmd = exe + " --out " + out.string() + " --format vtk --quiet " + args;
   const int rc = shell(cmd, run.log);
   if (rc != 0) {
-    ADD_FAILURE() << "running " << name << " failed (exit " << rc << "):\n$ " << cmd << "\n" << run.log;
+    ADD_FAILURE() << "running " << name << " failed (exit " << rc << "):\n$ " << cmd << "\n"
+                  << run.log;
     return run;
   }
   std::vector<std::pair<long, fs::path>> files;
@@ -198,6 +212,8 @@ Snapshot CaseRun::at(std::size_t k) const {
   return s;
 }
 
-Snapshot CaseRun::last() const { return outputs.empty() ? at(0) : at(outputs.size() - 1); }
+Snapshot CaseRun::last() const {
+  return outputs.empty() ? at(0) : at(outputs.size() - 1);
+}
 
 }  // namespace naut::schemes

@@ -17,7 +17,9 @@ namespace naut::schemes {
 struct Array {
   int comps = 1;
   std::vector<double> v;
-  double at(std::size_t particle, int c = 0) const { return v[particle * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)]; }
+  double at(std::size_t particle, int c = 0) const {
+    return v[particle * static_cast<std::size_t>(comps) + static_cast<std::size_t>(c)];
+  }
 };
 
 /// One output step of a case.
@@ -40,8 +42,8 @@ struct CaseRun {
   bool ok = false;
   std::string log;
   std::vector<std::filesystem::path> outputs;
-  Snapshot last() const;                 ///< the last output (a failure when there is none)
-  Snapshot at(std::size_t k) const;      ///< output k
+  Snapshot last() const;             ///< the last output (a failure when there is none)
+  Snapshot at(std::size_t k) const;  ///< output k
 };
 
 /// Compiles cases/NAME.ntl once per test process; returns the executable ("" after a

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "case_runner.hpp"
 
@@ -11,32 +12,19 @@ namespace {
 
 constexpr double pi = 3.14159265358979323846;
 
-/// The first time after t_from at which rel.y crosses zero upwards with rel.x > 0, linearly
-/// interpolated between outputs.
-double upward_crossing(const CaseRun& run, double t_from) {
-  double t_prev = 0, y_prev = 0;
-  bool have = false;
-  for (std::size_t k = 0; k < run.outputs.size(); ++k) {
-    const Snapshot s = run.at(k);
-    const double y = s.global("rel", 1), x = s.global("rel", 0);
-    if (have && s.time > t_from && y_prev < 0 && y >= 0 && x > 0)
-      return t_prev + (s.time - t_prev) * (-y_prev) / (y - y_prev);
-    t_prev = s.time, y_prev = y, have = true;
-  }
-  ADD_FAILURE() << "no upward crossing of rel.y after t = " << t_from;
-  return 0;
-}
-
 TEST(Gravity, TwoBodyOrbitHasKeplersPeriodAndKeepsItsEnergy) {
   CaseRun run = run_case("two_body");
   ASSERT_TRUE(run.ok);
+  const Snapshot s = run.last();
   const double T0 = 2 * pi / std::sqrt(2.0);
-  // leapfrog with dt = T0/20000, crossing interpolated between outputs T0/400 apart: 1e-5
-  EXPECT_NEAR(upward_crossing(run, 0.5 * T0), T0, 1e-5 * T0);
-  double worst = 0;
-  for (std::size_t k = 1; k < run.outputs.size(); ++k)  // output 0 precedes the first step
-    worst = std::max(worst, std::abs(run.at(k).global("E") + 0.5));
-  EXPECT_LT(worst, 1e-5);  // E = -G m²/(2a) = -0.5; leapfrog's bounded O(dt²) error
+  // Tc: the step where rel.y crosses zero upwards, interpolated linearly within the step;
+  // leapfrog with dt = T0/20000: period to 1e-5
+  std::cout << "[measured] two-body period " << s.global("Tc") << " (Kepler " << T0
+            << "), max |E + 0.5| " << s.global("Eerr") << "\n";
+  EXPECT_NEAR(s.global("Tc"), T0, 1e-5 * T0);
+  // E = -G m²/(2a) = -0.5 at every step: leapfrog's bounded O(dt²) error, below 1e-5
+  EXPECT_LT(s.global("Eerr"), 1e-5);
+  EXPECT_NEAR(s.global("E"), -0.5, 1e-5);
 }
 
 TEST(Dvm, CorotatingVorticesTurnCounterclockwiseWithTheirPeriod) {
@@ -44,14 +32,17 @@ TEST(Dvm, CorotatingVorticesTurnCounterclockwiseWithTheirPeriod) {
   ASSERT_TRUE(run.ok);
   const double T0 = 2 * pi * pi;
   // a quarter period: the pair has turned by +90°, rel = (1, 0) → (0, 1) (sign convention)
-  const Snapshot q = run.at(100);
+  const Snapshot q = run.at(1);
   ASSERT_NEAR(q.time, T0 / 4, 1e-9);
   EXPECT_NEAR(q.global("rel", 0), 0.0, 1e-4);
   EXPECT_NEAR(q.global("rel", 1), 1.0, 1e-4);
   // midpoint rule, dt = T0/4000: period to 1e-5, separation kept to 1e-6
-  EXPECT_NEAR(upward_crossing(run, 0.5 * T0), T0, 1e-5 * T0);
   const Snapshot last = run.last();
-  EXPECT_NEAR(std::hypot(last.global("rel", 0), last.global("rel", 1)), 1.0, 1e-6);
+  std::cout << "[measured] co-rotating vortices: period " << last.global("Tc") << " (2π² = " << T0
+            << "), rel at T0/4 = (" << q.global("rel", 0) << ", " << q.global("rel", 1)
+            << "), drift " << last.global("drift") << "\n";
+  EXPECT_NEAR(last.global("Tc"), T0, 1e-5 * T0);
+  EXPECT_LT(last.global("drift"), 1e-6);
 }
 
 TEST(Sfm, PedestrianRelaxesToItsDesiredSpeed) {
@@ -110,7 +101,10 @@ TEST(Md, LennardJonesForceIsMinusTheDerivativeOfThePotential) {
   ASSERT_TRUE(run.ok);
   const Snapshot s = run.last();
   const double eps = 1.5, sigma = 0.9, rc = 2.5;
-  auto U = [&](double d) { const double s6 = std::pow(sigma / d, 6); return 4 * eps * (s6 * s6 - s6); };
+  auto U = [&](double d) {
+    const double s6 = std::pow(sigma / d, 6);
+    return 4 * eps * (s6 * s6 - s6);
+  };
   const Array &F = s.field("F"), &phi = s.field("phi");
   int pairs = 0;
   for (std::size_t p = 0; p < s.size(); ++p) {
@@ -133,6 +127,11 @@ TEST(Newton3, EveryPairForceSumsToZero) {
   const Snapshot s = run.last();
   for (const char* f : {"nbody", "soft", "md", "sfm", "sph"}) {
     const double A = s.global(std::string("A_") + f);
+    std::cout << "[measured] Newton 3, " << f << ": |sum F| / sum |F| = "
+              << std::hypot(s.global(std::string("S_") + f, 0), s.global(std::string("S_") + f, 1),
+                            s.global(std::string("S_") + f, 2)) /
+                     A
+              << "\n";
     EXPECT_GT(A, 0.0) << f;
     for (int c = 0; c < 3; ++c)  // rounding of ~1000 terms per particle
       EXPECT_NEAR(s.global(std::string("S_") + f, c), 0.0, 1e-11 * A) << f << "[" << c << "]";

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <iostream>
 
 #include "case_runner.hpp"
 
@@ -64,7 +65,8 @@ Cloud cloud_of(const Snapshot& s) {
 
 /// Visits the neighbours j of i (minimum image in the unit periodic box) with
 /// 0 < d < (R_i + R_j)/2: visit(j, rij, d, Rb).
-void each_pair(const Cloud& c, std::size_t i, const std::function<void(std::size_t, V2, double, double)>& visit) {
+void each_pair(const Cloud& c, std::size_t i,
+               const std::function<void(std::size_t, V2, double, double)>& visit) {
   for (std::size_t j = 0; j < c.n; ++j) {
     V2 rij{c.r[j][0] - c.r[i][0], c.r[j][1] - c.r[i][1]};
     for (double& x : rij) x -= std::round(x);
@@ -86,7 +88,9 @@ struct Checker {
   }
 };
 
-int mat_index(int row, int col, int comps) { return comps == 9 ? 3 * row + col : 2 * row + col; }
+int mat_index(int row, int col, int comps) {
+  return comps == 9 ? 3 * row + col : 2 * row + col;
+}
 
 TEST(Sph, EveryOperatorMatchesADirectSum) {
   CaseRun run = run_case("sph_ops");
@@ -101,7 +105,8 @@ TEST(Sph, EveryOperatorMatchesADirectSum) {
     double S = c.m[i] / c.rho[i] * c.f[i] * w_cubic(0, c.R[i]);  // the self term
     double X = 0, I = 0, D = 0, D00 = 0, D01 = 0, D10 = 0, D11 = 0, L0 = 0, L1 = 0, L2 = 0, N = 1;
     V2 G{}, G00{}, G01{}, G10{}, G11{}, D00m{}, A{}, T{}, Sv{}, L0v{};
-    Sv = {c.m[i] / c.rho[i] * c.u[i][0] * w_cubic(0, c.R[i]), c.m[i] / c.rho[i] * c.u[i][1] * w_cubic(0, c.R[i])};
+    Sv = {c.m[i] / c.rho[i] * c.u[i][0] * w_cubic(0, c.R[i]),
+          c.m[i] / c.rho[i] * c.u[i][1] * w_cubic(0, c.R[i])};
     M2 Iv{}, G00v{};
     each_pair(c, i, [&](std::size_t j, V2 rij, double d, double Rb) {
       const double Vj = c.m[j] / c.rho[j], W = w_cubic(d, Rb), dW = dw_cubic(d, Rb);
@@ -132,7 +137,8 @@ TEST(Sph, EveryOperatorMatchesADirectSum) {
       D01 += c.m[j] / c.rho[i] * dot(du);
       D10 += Vj * dot({c.u[j][0] + c.u[i][0], c.u[j][1] + c.u[i][1]});
       const double ri2 = c.rho[i] * c.rho[i], rj2 = c.rho[j] * c.rho[j];
-      D11 += c.rho[i] * c.m[j] * dot({c.u[i][0] / ri2 + c.u[j][0] / rj2, c.u[i][1] / ri2 + c.u[j][1] / rj2});
+      D11 += c.rho[i] * c.m[j] *
+             dot({c.u[i][0] / ri2 + c.u[j][0] / rj2, c.u[i][1] / ri2 + c.u[j][1] / rj2});
       L0 += 2 * Vj * (c.f[i] - c.f[j]) * dW / d;
       L1 += Vj * (c.rho[i] + c.rho[j]) * (c.f[i] - c.f[j]) * dW / d;
       L2 += 2 * Vj * c.f[j] * dW / d;
@@ -140,8 +146,9 @@ TEST(Sph, EveryOperatorMatchesADirectSum) {
       for (int a = 0; a < 2; ++a) A[a] += Vj * std::min(vr, 0.0) / (d * d) * gW[a];
       const double fw = W / w_cubic(dx, Rb), f4 = fw * fw * fw * fw;
       const double pi_ = c.p[i], pj = c.p[j];
-      const double Rij = pi_ > 0 && pj > 0 ? 0.01 * (pi_ / ri2 + pj / rj2)
-                                           : 0.2 * (std::max(-pi_, 0.0) / ri2 + std::max(-pj, 0.0) / rj2);
+      const double Rij = pi_ > 0 && pj > 0
+                             ? 0.01 * (pi_ / ri2 + pj / rj2)
+                             : 0.2 * (std::max(-pi_, 0.0) / ri2 + std::max(-pj, 0.0) / rj2);
       for (int a = 0; a < 2; ++a) T[a] += c.rho[i] * c.m[j] * f4 * Rij * gW[a];
     });
     // neighbors(3 dx): every particle within 3 dx, itself included
@@ -190,7 +197,8 @@ struct Errors {
 };
 
 Errors sine_errors(int n, double jit) {
-  CaseRun run = run_case("sph_sine", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
+  CaseRun run =
+      run_case("sph_sine", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
   Errors e;
   if (!run.ok) return e;
   const Snapshot s = run.last();
@@ -207,7 +215,8 @@ Errors sine_errors(int n, double jit) {
 }
 
 Errors poly_errors(int n, double jit) {
-  CaseRun run = run_case("sph_poly", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
+  CaseRun run =
+      run_case("sph_poly", "--set n=" + std::to_string(n) + " --set jit=" + std::to_string(jit));
   Errors e;
   if (!run.ok) return e;
   const Snapshot s = run.last();
@@ -227,10 +236,20 @@ Errors poly_errors(int n, double jit) {
   return e;
 }
 
-double order(double coarse, double fine) { return std::log2(coarse / fine); }
+double order(double coarse, double fine) {
+  return std::log2(coarse / fine);
+}
+
+void report(const char* what, const Errors& a, const Errors& b, const Errors& c) {
+  std::cout << "[measured] " << what << ": RMS interpolation error " << a.interp << ", " << b.interp
+            << ", " << c.interp << " (orders " << order(a.interp, b.interp) << ", "
+            << order(b.interp, c.interp) << "); Laplacian " << a.lap << ", " << b.lap << ", "
+            << c.lap << " (orders " << order(a.lap, b.lap) << ", " << order(b.lap, c.lap) << ")\n";
+}
 
 TEST(Sph, SineOnRegularLatticeConvergesAtSecondOrder) {
   const Errors e16 = sine_errors(16, 0), e32 = sine_errors(32, 0), e64 = sine_errors(64, 0);
+  report("sine, regular, n = 16/32/64", e16, e32, e64);
   // measured independently (numpy, the same sums, RMS): orders 1.91/1.97 (S) and 1.90/1.84
   // (L0); tolerance: the observed order within ±0.3 of 2
   EXPECT_NEAR(order(e16.interp, e32.interp), 2.0, 0.3);
@@ -245,6 +264,7 @@ TEST(Sph, SineOnRegularLatticeConvergesAtSecondOrder) {
 
 TEST(Sph, SineOnJitteredLatticeShowsTheKnownInconsistency) {
   const Errors e16 = sine_errors(16, 0.1), e32 = sine_errors(32, 0.1), e64 = sine_errors(64, 0.1);
+  report("sine, jittered 0.1 dx, n = 16/32/64", e16, e32, e64);
   // interpolation: the quadrature error of the jittered points (∝ jitter, independent of h)
   // begins to take over: numpy gives orders 1.91 then 1.57 (regular: 1.97) and 0.81 % at
   // n = 64 (regular: 0.61 %): tolerance order below 1.8 and error below 1.2 %
@@ -259,6 +279,7 @@ TEST(Sph, SineOnJitteredLatticeShowsTheKnownInconsistency) {
 
 TEST(Sph, QuadraticInteriorIsInterpolatedAtSecondOrderAndItsLaplacianIsExact) {
   const Errors e16 = poly_errors(16, 0), e32 = poly_errors(32, 0), e64 = poly_errors(64, 0);
+  report("quadratic, regular, interior, n = 16/32/64", e16, e32, e64);
   // S(f) - f = (h²-moment) ∇²f: order 2 (numpy: 2.01, 2.06), tolerance ±0.3
   EXPECT_NEAR(order(e16.interp, e32.interp), 2.0, 0.3);
   EXPECT_NEAR(order(e32.interp, e64.interp), 2.0, 0.3);
@@ -269,7 +290,8 @@ TEST(Sph, QuadraticInteriorIsInterpolatedAtSecondOrderAndItsLaplacianIsExact) {
 }
 
 TEST(Sph, QuadraticOnJitteredLattice) {
-  const Errors e32 = poly_errors(32, 0.1), e64 = poly_errors(64, 0.1);
+  const Errors e16 = poly_errors(16, 0.1), e32 = poly_errors(32, 0.1), e64 = poly_errors(64, 0.1);
+  report("quadratic, jittered 0.1 dx, interior, n = 16/32/64", e16, e32, e64);
   // interpolation plateaus (numpy: 1.7 % at both), the Laplacian error doubles per halving of h
   // (numpy: 0.36 → 0.67): tolerance order in [-1.5, -0.5]; interpolation error below 4 %
   EXPECT_LT(e64.interp, 0.04);

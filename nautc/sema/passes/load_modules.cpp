@@ -42,7 +42,10 @@ class Loader {
       if (!use) continue;
       const ast::Ident ident = use->module;
       const int target = find_or_load(ident);
-      if (target < 0) continue;
+      if (target < 0) {
+        ctx_.scopes[static_cast<std::size_t>(m)].failed_uses.insert(ident.name);
+        continue;
+      }
       auto& uses = ctx_.scopes[static_cast<std::size_t>(m)].uses;
       if (std::find(uses.begin(), uses.end(), target) != uses.end()) {
         ctx_.warning(ident.range, "module '" + ident.name + "' is already used");
@@ -60,15 +63,12 @@ class Loader {
       report_cycle(ident, it->second);
       return -1;
     }
-    if (ident.name == ctx_.program.modules.front().name && !ident.name.empty()) {
-      ctx_.error(ident.range, "a case cannot use itself");
-      return -1;
-    }
     std::vector<std::string> dirs{ctx_.opts.case_dir};
     dirs.insert(dirs.end(), ctx_.opts.module_dirs.begin(), ctx_.opts.module_dirs.end());
     std::vector<std::string> tried;
     for (const auto& dir : dirs) {
       const std::string path = join(dir, ident.name + ".ntl");
+      if (is_case_file(path)) continue;  // a case named like a module uses the module
       tried.push_back(path);
       if (auto text = read_file(path)) return load(ident.name, path, std::move(*text));
     }
@@ -77,6 +77,13 @@ class Loader {
       list += (k == 0 ? "" : k + 1 == tried.size() ? " and " : ", ") + tried[k];
     ctx_.error(ident.range, "cannot find module '" + ident.name + "' (looked for " + list + ")");
     return -1;
+  }
+
+  bool is_case_file(const std::string& path) const {
+    std::error_code ec;
+    const std::string& case_path = ctx_.case_path();
+    return std::filesystem::exists(path, ec) && std::filesystem::exists(case_path, ec) &&
+           std::filesystem::equivalent(path, case_path, ec);
   }
 
   int load(const std::string& name, const std::string& path, std::string text) {

@@ -77,13 +77,20 @@ class Checker {
     const bool pair_ctx = r.in_pair || r.in_plus;
     switch (c.kind) {
       case ast::CallKind::function:
-        if (c.expansion) walk(*c.expansion, r);
+        if (!c.expansion) return;
+        ctx_.enter_call(c.callee, e.range);
+        walk(*c.expansion, r);
+        ctx_.leave_call();
         return;
       case ast::CallKind::pair:
         if (!pair_ctx && !r.pairs)
           ctx_.error(e.range, "the pair interaction '" + c.callee + "' cannot be used in " +
                                   r.what + "; only in step equations");
-        if (c.instance >= 0 && !pair_ctx) instance(c.instance, r);
+        if (c.instance >= 0 && !pair_ctx) {
+          ctx_.enter_call(c.callee, e.range);
+          instance(c.instance, r);
+          ctx_.leave_call();
+        }
         return;
       case ast::CallKind::reduction:
         if (pair_ctx)

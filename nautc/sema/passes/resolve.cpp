@@ -195,6 +195,10 @@ class Resolver {
 
   void member(ast::Expr& e, ast::Member& mb) {
     auto* base = mb.base ? std::get_if<ast::NameRef>(&mb.base->node) : nullptr;
+    if (base && !local(base->name) && ctx_.scope(m_).failed_uses.count(base->name)) {
+      e.node = ast::NameRef{base->name + "." + mb.member, -1};  // the failed `use` is reported
+      return;
+    }
     if (base && !local(base->name) && used_module(ctx_, m_, base->name) < 0 &&
         lookup_name(ctx_, m_, base->name).entity.kind == EntityKind::none && loaded(base->name)) {
       ctx_.error(e.range,
@@ -228,6 +232,9 @@ class Resolver {
   }
 
   void call(ast::Expr& e, ast::Call& c) {
+    if (auto dot = c.callee.find('.');
+        dot != std::string::npos && ctx_.scope(m_).failed_uses.count(c.callee.substr(0, dot)))
+      return;  // the failed `use` is reported
     if (local(c.callee)) {
       ctx_.error(c.callee_range, "'" + c.callee + "' is a parameter, not a function");
       return;

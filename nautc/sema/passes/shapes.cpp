@@ -296,7 +296,10 @@ Type Typer::vector_lit(ast::Expr& e, const ast::VectorLit& v) {
 Type Typer::call(ast::Expr& e, ast::Call& c) {
   if (c.kind == ast::CallKind::function) {
     if (!c.expansion) return unknown();
-    return type(*c.expansion);
+    ctx_.enter_call(c.callee, e.range);
+    const Type t = type(*c.expansion);
+    ctx_.leave_call();
+    return t;
   }
   std::vector<Type> args;
   Locality loc = Locality::constant;
@@ -312,7 +315,9 @@ Type Typer::call(ast::Expr& e, ast::Call& c) {
       return reduction(e, c, args);
     case ast::CallKind::pair: {
       if (c.instance < 0) return unknown(Locality::per_particle);
+      ctx_.enter_call(c.callee, e.range);
       type_instance(c.instance);
+      ctx_.leave_call();
       return ctx_.program.pair_instances[static_cast<std::size_t>(c.instance)].result;
     }
     default:
@@ -335,13 +340,22 @@ void Typer::type_instance(int index) {
     if (w.known() && w.shape != Shape::scalar)
       bad(*inst.within, "the interaction radius must be a scalar, not " + a_shape(w));
   }
+  if (p.result == Shape::unknown && inst.sum) {  // no declared shape: the summand's at this call
+    const Type t = type(*inst.sum);
+    inst.result = t.known() ? Type{t.shape, t.dim, Locality::per_particle} : t;
+    if (t.shape == Shape::boolean) inst.result = bad(*inst.sum, "a pair cannot sum booleans");
+  }
   auto check = [&](ast::Expr* part, const ast::ExprPtr& written, const char* what) {
     if (!part) return;
     const Type t = type(*part);
-    if (!t.known() || t.same_shape(inst.result)) return;
-    if (ctx_.error(written ? written->range : part->range,
-                   "pair '" + p.name.name + "' is declared " + shape_name(p.result) + ", but its " +
-                       what + " is " + a_shape(t)))
+    if (!t.known() || !inst.result.known() || t.same_shape(inst.result)) return;
+    const std::string declared = p.result == Shape::unknown
+                                     ? "its sum is " + a_shape(inst.result)
+                                     : "it is declared " + shape_name(p.result);
+    if (ctx_.error(written ? written->range : part->range, "pair '" + p.name.name +
+                                                               "': " + declared + ", but its " +
+                                                               what + " is " + a_shape(t)) &&
+        p.result_range.valid())
       ctx_.note(p.result_range, "the result shape is declared here");
   };
   check(inst.sum.get(), p.sum, "sum");

@@ -4,6 +4,7 @@
 
 #include "sema/builtins.hpp"
 #include "sema/evaluate.hpp"
+#include "sema/kernels.hpp"
 #include "sema/passes/typer.hpp"
 
 namespace naut::sema {
@@ -23,7 +24,7 @@ bool tensor(Type t) {
 
 }  // namespace
 
-Type Typer::reduction(ast::Expr& e, ast::Call& c, const std::vector<Type>& args) {
+Type Typer::reduction(ast::Expr&, ast::Call& c, const std::vector<Type>& args) {
   const Type a = args[0];
   if (!a.known()) return unknown(Locality::global);
   if (c.builtin == "max" || c.builtin == "min") {
@@ -36,7 +37,6 @@ Type Typer::reduction(ast::Expr& e, ast::Call& c, const std::vector<Type>& args)
   }
   if (!tensor(a))
     return with(bad(*c.args[0], c.builtin + "() cannot sum booleans"), Locality::global);
-  (void)e;
   return with(a, Locality::global);
 }
 
@@ -160,7 +160,7 @@ Type Typer::builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a
       return a[0];
     }
     case BuiltinRule::kernel:
-      if (!kernel_of(ctx_, arg(0)))
+      if (!canonical_kernel(*c.args[0]))
         return bad(arg(0), "the first argument of " + n +
                                "() must be a kernel name such as 'cubic' or 'wendland_c2'");
       if (!scalar_at(1, "distance") || !scalar_at(2, "support radius")) break;
@@ -171,8 +171,22 @@ Type Typer::builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a
   return unknown(Locality::constant);
 }
 
-Type Typer::elem(ast::Expr& e, ast::Call& c, const std::vector<Type>& a) {
-  (void)e;
+bool Typer::canonical_kernel(ast::Expr& arg) {
+  const auto id = kernel_of(ctx_, arg);
+  const auto k = id ? kernel_from_id(*id) : std::nullopt;
+  if (!k) return false;
+  if (auto* n = std::get_if<ast::NameRef>(&arg.node);
+      n && n->symbol >= 0 &&
+      ctx_.program.symbols[static_cast<std::size_t>(n->symbol)].kind == ast::SymbolKind::kernel)
+    return true;
+  // A const or fn standing for a kernel: the code generator sees the kernel name itself.
+  const std::string name = std::string(family_name(k->family)) + "_" + std::to_string(k->dim) + "d";
+  arg.node = ast::NameRef{name, ctx_.kernel_symbol(name)};
+  arg.type = Type::scalar();
+  return true;
+}
+
+Type Typer::elem(ast::Expr&, ast::Call& c, const std::vector<Type>& a) {
   if (a[0].shape != Shape::matrix && a[0].shape != Shape::vector)
     return bad(*c.args[0], "elem() needs a matrix or a vector, not " + a_shape(a[0]));
   const int rows = a[0].dim, cols = a[0].shape == Shape::matrix ? a[0].dim : 1;

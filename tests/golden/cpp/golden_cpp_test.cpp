@@ -86,7 +86,7 @@ std::vector<fs::path> ntl_files(const fs::path& dir) {
 TEST(GoldenCpp, TestCases) {
   const auto files = ntl_files(here / "cases");
   ASSERT_GE(files.size(), 3u);
-  for (const auto& f : files) check(f, here / "expected" / (f.stem().string() + ".cpp"));
+  for (const auto& f : files) check(f, here / "expected" / (f.stem().string() + ".cpp.expected"));
 }
 
 TEST(GoldenCpp, EveryExample) {
@@ -94,7 +94,7 @@ TEST(GoldenCpp, EveryExample) {
   const auto files = ntl_files(examples);
   for (const auto& f : files) {
     fs::path rel = fs::relative(f, examples);
-    rel.replace_extension(".cpp");
+    rel.replace_extension(".cpp.expected");
     check(f, here / "expected" / "examples" / rel);
   }
   if (files.empty()) GTEST_SKIP() << "no examples yet";

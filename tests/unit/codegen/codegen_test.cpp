@@ -47,8 +47,13 @@ TEST(CppString, EscapesEverythingDangerous) {
   EXPECT_EQ(cpp_string("a\"b"), "\"a\\\"b\"");
   EXPECT_EQ(cpp_string("a\\b"), "\"a\\\\b\"");
   EXPECT_EQ(cpp_string("a\nb"), "\"a\\nb\"");
-  EXPECT_EQ(cpp_string("?" "?="), "\"\\?\\?=\"");
-  EXPECT_EQ(cpp_string(std::string("\x01" "7", 2)), "\"\\0017\"");  // octal never eats the 7
+  EXPECT_EQ(cpp_string("?"
+                       "?="),
+            "\"\\?\\?=\"");
+  EXPECT_EQ(cpp_string(std::string("\x01"
+                                   "7",
+                                   2)),
+            "\"\\0017\"");  // octal never eats the 7
   EXPECT_EQ(cpp_string("\xc3\xa9"), "\"\\303\\251\"");
   const std::string hostile = cpp_string("\"); system(\"rm -rf /\"); //\n#include <x>");
   EXPECT_EQ(hostile.find('\n'), std::string::npos);
@@ -71,10 +76,10 @@ struct Fixture {
   Diagnostics diags{sm};
   lower::LoopProgram lp;
 
-  Fixture() {
+  explicit Fixture(const std::string& file = "case.ntl") {
     std::string text;
     for (int k = 1; k < 20; ++k) text += "// line " + std::to_string(k) + "\n";
-    sm.add("case.ntl", text);
+    sm.add(file, text);
   }
   std::string generate(CodegenOptions o = {}) {
     lp = lower_program(b.done(), diags, {});
@@ -90,8 +95,8 @@ void build_case(Fixture& f) {
   b.field("c");
   b.var("main", 0);
   b.param("s", 2.0);  // a param named like the state variable of the generated code
-  b.eq("c", B::add(b.name("c"), b.pair(B::mul(b.at("int", Side::j), b.at("c", Side::j)))),
-       nullptr, "diffuse");
+  b.eq("c", B::add(b.name("c"), b.pair(B::mul(b.at("int", Side::j), b.at("c", Side::j)))), nullptr,
+       "diffuse");
   b.eq("v", B::add(b.name("v"), B::mul(b.name("v"), B::mul(b.name("c"), b.name("dt")))),
        B::bin(ast::BinaryOp::gt, b.name("c"), B::num(0)));
   b.eq("main", B::reduce("sum", b.name("c")));
@@ -111,11 +116,12 @@ TEST(Codegen, SkeletonBannerAndNames) {
   EXPECT_THAT(cpp, HasSubstr("f(\"int\", f_int, nrt::FieldTraits{false, true});"));
   EXPECT_THAT(cpp, HasSubstr("double g_main{};"));
   EXPECT_THAT(cpp, HasSubstr("G.g_s = s.param(\"s\", 2.0);"));
-  EXPECT_THAT(cpp, HasSubstr("int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }"));
+  EXPECT_THAT(cpp,
+              HasSubstr("int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }"));
   EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(static) reduction(| : bad)"));
   EXPECT_THAT(cpp, HasSubstr("const auto& nb = s.neighbours();"));
   EXPECT_THAT(cpp, HasSubstr("s.refresh(P.f_int);"));
-  EXPECT_THAT(cpp, HasSubstr("S.b_c[i] = v;"));        // c reads itself at j: buffered
+  EXPECT_THAT(cpp, HasSubstr("S.b_c[i] = v;"));  // c reads itself at j: buffered
   EXPECT_THAT(cpp, HasSubstr("P.f_c.swap(S.b_c);"));
   EXPECT_THAT(cpp, HasSubstr("nrt::reduce_sum(s.n, [&](int i) { return P.f_c[i]; })"));
   EXPECT_THAT(cpp, HasSubstr("s.moved();"));
@@ -184,12 +190,13 @@ TEST(Codegen, FusedAndUnfusedGiveDifferentLoopsSameEquations) {
 
 /// The generated C++ compiles against the runtime headers (syntax and types only).
 TEST(Codegen, GeneratedCaseCompiles) {
-  Fixture f;
+  Fixture f("dir/we\"ird\\\n#include <x>.ntl");  // a hostile file name in every #line
   build_case(f);
   CodegenOptions o;
   o.case_name = "evil\"name";
   o.source_dir = "dir\\with\"quotes";
   const std::string cpp = f.generate(o);
+  EXPECT_THAT(cpp, HasSubstr("#line 10 \"we\\\"ird\\\\\\n#include <x>.ntl\"\n"));
   const std::string path = std::string(NAUT_BINARY_DIR) + "/codegen_test_case.cpp";
   std::ofstream(path) << cpp;
   const char* cxx = std::getenv("CXX");

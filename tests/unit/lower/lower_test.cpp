@@ -184,6 +184,15 @@ TEST(Lower, RebuildInvalidatesEveryGhost) {
   EXPECT_EQ(loop_at(l->lp, 3).refresh, std::vector<int>{b.p.find("m")});
 }
 
+TEST(Lower, BuiltinsAreNeverRefreshed) {
+  B b;
+  b.field("a");
+  b.eq("a", b.pair(B::add(b.at("id", Side::j), b.at("gid", Side::j))));
+  auto l = lower_it(b);
+  EXPECT_TRUE(loop_at(l->lp, 0).refresh.empty());
+  EXPECT_EQ(loop_at(l->lp, 0).reads_at_j.size(), 3u);  // r, id, gid
+}
+
 TEST(Lower, UnchangedFieldIsRefreshedOncePerStep) {
   B b;
   b.field("a");

@@ -72,7 +72,7 @@ TEST(Lexer, AgreesOnTrickyPieces) {
                         "|",
                         "é",
                         "\xff\xfe",
-                       
+
                         "steps step stepss _a A9 9A",
                         "i j all self sum(x)",
                         "{[(;)]}",

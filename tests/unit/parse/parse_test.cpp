@@ -194,6 +194,17 @@ TEST(Parse, EmptyBlocksAndBlankLines) {
   EXPECT_TRUE(item<DomainDecl>(*p, 1).entries.empty());
 }
 
+TEST(Parse, BracesAndPlusMayStartTheNextLine) {
+  auto p = parse(
+      "step\n{\n  a = 1\n}\npair f(a) : scalar within cell\n\n{\n  sum a[j]\n}\n"
+      "  plus a\ndomain\n{ cell = 1 }\n");
+  ASSERT_EQ(p->errors(), "");
+  ASSERT_EQ(p->module.items.size(), 3u);
+  EXPECT_EQ(item<StepDecl>(*p, 0).equations.size(), 1u);
+  EXPECT_EQ(dump(item<PairDecl>(*p, 1).plus), "a");
+  EXPECT_EQ(where(p->module.items[1].range), "5:1-10:9");
+}
+
 TEST(Parse, RunAndOutput) {
   auto p = parse(
       "run until t >= 1\nrun for 100 steps\noutput every 10*dt as vtk_binary fields a, v\n"

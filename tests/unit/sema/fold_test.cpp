@@ -89,3 +89,20 @@ TEST(Fold, EveryConstHasAValueOnSuccess) {
 }
 
 }  // namespace naut::test
+
+namespace naut::test {
+
+TEST(Fold, KernelArgumentsAreCanonicalKernelNames) {
+  auto a =
+      analyze_text(case_2d("const K = wendland_c2\nfn W() = K\nfield m = 1\n"
+                           "pair p(m) : scalar within cell {\n  sum m[j] * kernel(K, d_ij, 0.1) * "
+                           "kernel(W(), d_ij, 0.1)\n}\n"
+                           "step {\n  m = p(m)\n}\n"));
+  ASSERT_TRUE(a->ok) << a->render();
+  EXPECT_EQ(show(*a->program.pair_instances[0].sum),
+            "((m[j] * kernel(wendland_c2_2d, d_ij, 0.1)) * kernel(wendland_c2_2d, d_ij, 0.1))");
+  EXPECT_EQ(a->symbol("K").value->scalar(), sema::kernel_id({sema::KernelFamily::wendland_c2, 2}));
+  EXPECT_EQ(a->symbol("wendland_c2_2d").kind, ast::SymbolKind::kernel);
+}
+
+}  // namespace naut::test

@@ -132,3 +132,28 @@ TEST(Instantiate, ParametersPassedOnThroughFunctionsAreCheckedPerCallSite) {
 }
 
 }  // namespace naut::test
+
+#include "parse/parse.hpp"
+
+namespace naut::test {
+
+// An AST front end may leave a pair's shape undeclared (Shape::unknown): each call then takes
+// the shape of its summand.
+TEST(Instantiate, UndeclaredPairShapesAreInferredPerCall) {
+  SourceManager sources;
+  Diagnostics diags(sources);
+  const auto file = sources.add(
+      "case.ntl", case_2d("field s = 1\nfield v : vector = 0\npair g(A) : scalar within cell {\n"
+                          "  sum A[j] * d_ij\n}\nstep {\n  s = g(s)\n  v = g(v)\n}\n"));
+  ast::Program program;
+  program.modules.push_back(parse_module(file, diags));
+  ASSERT_FALSE(diags.has_errors()) << diags.render();
+  for (auto& item : program.modules[0].items)
+    if (auto* p = std::get_if<ast::PairDecl>(&item.node)) p->result = Shape::unknown;
+  ASSERT_TRUE(analyze(program, sources, diags, {})) << diags.render();
+  ASSERT_EQ(program.pair_instances.size(), 2u);
+  EXPECT_EQ(program.pair_instances[0].result, Type::scalar(Locality::per_particle));
+  EXPECT_EQ(program.pair_instances[1].result, Type::vector(2, Locality::per_particle));
+}
+
+}  // namespace naut::test

@@ -1,0 +1,189 @@
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "driver/build.hpp"
+#include "driver/commands.hpp"
+#include "driver/files.hpp"
+#include "driver/frontend.hpp"
+#include "driver/process.hpp"
+#include "driver/project.hpp"
+
+namespace naut::driver {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::Contains;
+using ::testing::HasSubstr;
+
+fs::path scratch(const std::string& name) {
+  fs::path p = fs::path(NAUT_BINARY_DIR) / "driver_test" / name;
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p;
+}
+
+TEST(Files, ReadsAFileAndReportsWhyItCannot) {
+  const fs::path d = scratch("read");
+  std::ofstream(d / "a.ntl") << "dimensions 1\n";
+  ReadResult ok = read_text_file((d / "a.ntl").string());
+  ASSERT_TRUE(ok.text);
+  EXPECT_EQ(*ok.text, "dimensions 1\n");
+  ReadResult missing = read_text_file("no/such.ntl");
+  EXPECT_FALSE(missing.text);
+  EXPECT_EQ(missing.error, "cannot read 'no/such.ntl': No such file or directory");
+  ReadResult dir = read_text_file(d.string());
+  EXPECT_EQ(dir.error, "cannot read '" + d.string() + "': it is a directory");
+}
+
+TEST(Files, AtomicWriteReplacesAndLeavesNoTemporary) {
+  const fs::path d = scratch("write");
+  const std::string f = (d / "out.txt").string();
+  EXPECT_EQ(write_file_atomic(f, "one"), "");
+  EXPECT_EQ(write_file_atomic(f, "two"), "");
+  EXPECT_EQ(*read_text_file(f).text, "two");
+  EXPECT_EQ(list_files(d.string()), std::vector<std::string>{"out.txt"});
+  EXPECT_THAT(write_file_atomic((d / "no" / "dir" / "x").string(), "x"), HasSubstr("cannot write"));
+}
+
+TEST(Files, DigestSeparatesParts) {
+  EXPECT_EQ(digest({"ab", "c"}), digest({"ab", "c"}));
+  EXPECT_NE(digest({"ab", "c"}), digest({"a", "bc"}));
+  EXPECT_NE(digest({"x"}), digest({"y"}));
+  EXPECT_EQ(digest({""}).size(), 32u);
+}
+
+TEST(Files, CacheRootFollowsXdg) {
+  const char* old = std::getenv("XDG_CACHE_HOME");
+  const char* old_home = std::getenv("HOME");
+  const std::string saved = old ? old : "", saved_home = old_home ? old_home : "";
+  setenv("XDG_CACHE_HOME", "/x/cache", 1);
+  EXPECT_EQ(cache_root(), "/x/cache/nauticle");
+  unsetenv("XDG_CACHE_HOME");
+  setenv("HOME", "/home/u", 1);
+  EXPECT_EQ(cache_root(), "/home/u/.cache/nauticle");
+  if (old) setenv("XDG_CACHE_HOME", saved.c_str(), 1);
+  if (old_home) setenv("HOME", saved_home.c_str(), 1);
+}
+
+TEST(Files, LayoutIsRelativeToTheBinary) {
+  const Layout l = find_layout();
+  EXPECT_FALSE(l.bin_dir.empty());
+  const fs::path prefix = fs::path(l.bin_dir).parent_path();
+  EXPECT_EQ(l.runtime_dir, (prefix / "share" / "nauticle" / "runtime").string());
+  EXPECT_EQ(l.libnrt, (prefix / "lib" / "libnrt.a").string());
+}
+
+TEST(Process, CapturesOutputAndExitCode) {
+  const fs::path d = scratch("process");
+  const std::string log = (d / "log").string();
+  RunResult r = run_program({"sh", "-c", "echo out; echo err >&2; exit 7"}, log);
+  EXPECT_TRUE(r.started);
+  EXPECT_EQ(r.exit_code, 7);
+  EXPECT_EQ(*read_text_file(log).text, "out\nerr\n");
+  RunResult missing = run_program({"/no/such/compiler"}, log);
+  EXPECT_FALSE(missing.started);
+  EXPECT_EQ(split_command("  ccache   g++ -x "), (std::vector<std::string>{"ccache", "g++", "-x"}));
+}
+
+TEST(Build, FlagsFollowTheOptions) {
+  Layout l;
+  l.runtime_dir = "/rt";
+  BuildOptions o;
+  auto f = compile_flags(l, o);
+  EXPECT_THAT(f, Contains("-O3"));
+  EXPECT_THAT(f, Contains("-march=native"));
+  EXPECT_THAT(f, Contains("-fopenmp"));
+  EXPECT_THAT(f, Contains("-I/rt"));
+  EXPECT_THAT(f, Contains("/usr/include/hdf5/serial"));
+  o.native = false;
+  o.opt = "1";
+  f = compile_flags(l, o);
+  EXPECT_THAT(f, Contains("-O1"));
+  EXPECT_THAT(f, ::testing::Not(Contains("-march=native")));
+  o.debug = true;
+  f = compile_flags(l, o);
+  EXPECT_THAT(f, Contains("-O0"));  // --debug without --opt
+  EXPECT_THAT(f, Contains("-g"));
+}
+
+TEST(Build, CompilerFailureIsAnInternalErrorWithALog) {
+  const fs::path d = scratch("ice");
+  const std::string fake = (d / "cxx").string();
+  std::ofstream(fake) << "#!/bin/sh\necho 'raw compiler noise' >&2\nexit 1\n";
+  fs::permissions(fake, fs::perms::owner_all);
+  setenv("CXX", fake.c_str(), 1);
+  setenv("XDG_CACHE_HOME", (d / "cache").c_str(), 1);
+  Layout l;
+  l.runtime_dir = (d / "rt").string();
+  l.libnrt = (d / "libnrt.a").string();
+  std::ostringstream err;
+  const int code = build_executable("int main() {}", (d / "exe").string(), l, {}, err);
+  unsetenv("CXX");
+  EXPECT_EQ(code, 3);
+  EXPECT_THAT(err.str(), HasSubstr("nautc: internal compiler error: the generated C++ did not "
+                                   "compile; log saved to "));
+  EXPECT_THAT(err.str(), ::testing::Not(HasSubstr("raw compiler noise")));
+  EXPECT_FALSE(fs::exists(d / "exe"));
+}
+
+TEST(Project, TargetNamesAreSanitised) {
+  EXPECT_EQ(target_name("dam_break_2d"), "dam_break_2d");
+  EXPECT_EQ(target_name("my case\"; x"), "my_case___x");
+  EXPECT_EQ(target_name(""), "case");
+  EXPECT_EQ(target_name("-x"), "case-x");
+}
+
+TEST(Project, WritesSourceRuntimeAndCMakeLists) {
+  const fs::path d = scratch("project");
+  fs::create_directories(d / "rt" / "nrt");
+  fs::create_directories(d / "rt" / "src");
+  std::ofstream(d / "rt" / "nrt" / "case.hpp") << "// header\n";
+  std::ofstream(d / "rt" / "src" / "a.cpp") << "// source\n";
+  std::ofstream(d / "rt" / "CMakeLists.txt") << "# runtime\n";
+  Layout l;
+  l.runtime_dir = (d / "rt").string();
+  ProjectOptions o;
+  o.case_name = "demo";
+  EXPECT_EQ(emit_project((d / "out").string(), "int main() {}\n", l, o), "");
+  EXPECT_TRUE(fs::exists(d / "out" / "demo.cpp"));
+  EXPECT_TRUE(fs::exists(d / "out" / "runtime" / "nrt" / "case.hpp"));
+  EXPECT_TRUE(fs::exists(d / "out" / "runtime" / "src" / "a.cpp"));
+  EXPECT_TRUE(fs::exists(d / "out" / "runtime" / "CMakeLists.txt"));
+  const std::string top = *read_text_file((d / "out" / "CMakeLists.txt").string()).text;
+  EXPECT_THAT(top, HasSubstr("add_subdirectory(runtime)"));
+  EXPECT_THAT(top, HasSubstr("add_executable(demo demo.cpp)"));
+  EXPECT_THAT(emit_project((d / "out2").string(), "", Layout{}, o), HasSubstr("cannot find"));
+}
+
+TEST(FrontEnd, UnreadableCaseIsOneDiagnostic) {
+  FrontEnd fe;
+  EXPECT_FALSE(run_front_end("/no/such/case.ntl", {}, fe));
+  EXPECT_EQ(fe.diags->render(),
+            "nautc: error: cannot read '/no/such/case.ntl': No such file or directory\n");
+}
+
+TEST(FrontEnd, BigStackThreadRunsTheFunction) {
+  int depth = 0;
+  std::function<void(int)> recurse = [&](int k) {
+    volatile char pad[1024] = {};
+    (void)pad;
+    depth = k;
+    if (k < 20000) recurse(k + 1);  // ~20 MB of stack: more than a default thread has
+  };
+  run_with_stack([&] { recurse(0); });
+  EXPECT_EQ(depth, 20000);
+}
+
+TEST(Commands, CheckOfAMissingFileIsExitOne) {
+  std::ostringstream err;
+  EXPECT_EQ(check_command("/no/such.ntl", err), 1);
+  EXPECT_THAT(err.str(), HasSubstr("cannot read '/no/such.ntl'"));
+}
+
+}  // namespace
+}  // namespace naut::driver
