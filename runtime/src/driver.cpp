@@ -180,6 +180,8 @@ bool Driver::schedule_next_output() {
   const double dt_out = h_.output_interval();
   if (dt_out > 0.0 && !std::isnan(dt_out)) {
     sched_.next_out = s_.t + dt_out;
+    // An output that rounding puts a hair before the end time is the end-time output.
+    if (std::abs(end_time_ - sched_.next_out) <= 1e-9 * dt_out) sched_.next_out = end_time_;
     return true;
   }
   if (!s_.has_error())
