@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
+cmake --build --preset release -j "$(nproc)" --target nautc
 out=build/release/examples
 mkdir -p "$out"
 build/release/bin/nautc examples/particle_damper/particle_damper.ntl -o "$out/particle_damper"
