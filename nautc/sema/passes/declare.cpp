@@ -169,7 +169,13 @@ class Declarer {
     std::string why;
     if (n.rfind("__", 0) == 0)
       why = "names starting with '__' are reserved";
-    else if (ctx_.builtins.count(n) || n == "dt")
+    else if (n == "time" || n == "dim" || n == "output_index") {
+      // Still declared, so its uses do not cascade into "unknown name" errors.
+      ctx_.error(name.range, "'" + n +
+                                 "' is reserved (output files store the run's state under that "
+                                 "name) and cannot be declared");
+      return true;
+    } else if (ctx_.builtins.count(n) || n == "dt")
       why = "'" + n + "' is a built-in name";
     else if (is_kernel_name(n))
       why = "'" + n + "' is a kernel name";
