@@ -6,3 +6,10 @@ naut_gtest(test_import unit
 naut_gtest(test_import_analyze unit
   SOURCES analyze_test.cpp
   DEPS naut_import naut_ast naut_parse naut_sema)
+# An imported form and its hand-written twin give identical output (builds with the real nautc).
+naut_gtest(test_import_equivalence e2e SOURCES equivalence_test.cpp)
+target_compile_definitions(test_import_equivalence PRIVATE
+  NAUTC="${CMAKE_BINARY_DIR}/bin/nautc" EQUIV_DIR="${CMAKE_CURRENT_SOURCE_DIR}/equiv")
+if(TARGET nautc)
+  add_dependencies(test_import_equivalence nautc)
+endif()
