@@ -10,6 +10,7 @@
 #if defined(NAUT_HAVE_IMPORT) && defined(NAUT_HAVE_PRINTER)
 #include "ast/printer.hpp"
 #include "import/import.hpp"
+#include "import/rebase.hpp"
 #endif
 
 namespace naut::driver {
@@ -30,7 +31,7 @@ std::string generate(const FrontEnd& fe, const CompileArgs& a) {
   const auto dir =
       std::filesystem::weakly_canonical(std::filesystem::absolute(parent_dir(a.input)), ec);
   co.source_dir = ec ? parent_dir(a.input) : dir.string();
-  return generate_cpp(fe.loops, fe.sources, co);
+  return with_optional_headers(generate_cpp(fe.loops, fe.sources, co));
 }
 
 /// True (with a message) when `out` names the case file itself.
@@ -104,6 +105,7 @@ int import_command(const std::string& path, const std::string& out, std::ostream
   std::string text;
   run_with_stack([&] {
     ok = import_xml(file, diags, module, rep) && !diags.has_errors();
+    if (ok && !out.empty()) rebase_file_names(module, path, out, rep);
     if (ok) text = ast::print_module(module);
   });
   err << diags.render();
