@@ -30,11 +30,11 @@ std::string literal(double v) {
 
 const std::set<std::string>& plain_functions() {
   static const std::set<std::string> names = {
-      "abs",  "sqrt",      "cbrt",  "exp",   "log",    "log10",     "sin",   "cos",
-      "tan",  "asin",      "acos",  "atan",  "sinh",   "cosh",      "tanh",  "floor",
-      "ceil", "round",     "sign",  "atan2", "pow",    "min",       "max",   "clamp",
-      "mod",  "dot",       "cross", "perp",  "norm",   "normalize", "outer", "emul",
-      "ediv", "transpose", "trace", "det",   "inverse"};
+      "abs",  "sqrt",      "cbrt",  "exp",   "log",     "log10",     "sin",   "cos",
+      "tan",  "asin",      "acos",  "atan",  "sinh",    "cosh",      "tanh",  "floor",
+      "ceil", "round",     "sign",  "atan2", "pow",     "min",       "max",   "clamp",
+      "mod",  "dot",       "cross", "perp",  "norm",    "normalize", "outer", "emul",
+      "ediv", "transpose", "trace", "det",   "inverse", "eigvals"};
   return names;
 }
 
@@ -191,6 +191,11 @@ std::string ExprEmitter::emit_as(const Expr& e, const Type& target, const ExprCo
 
 std::string ExprEmitter::binary(const ast::Binary& b, const ExprContext& ctx) const {
   using ast::BinaryOp;
+  if (b.op == BinaryOp::pow && ctx.where == Where::pair)
+    if (const auto* base = std::get_if<ast::NameRef>(&b.lhs->node); base && base->name == "d_ij")
+      if (const auto* k = std::get_if<ast::NumberLit>(&b.rhs->node);
+          k && k->value > 0 && k->value <= 16 && std::fmod(k->value, 2.0) == 0.0)
+        return k->value == 2 ? "d2" : fmt::format("nrt::ipow(d2, {})", k->value / 2);
   const std::string l = emit(*b.lhs, ctx);
   if (b.op == BinaryOp::pow) {
     // A small constant integer exponent is repeated multiplication (exact, fast).
@@ -203,6 +208,10 @@ std::string ExprEmitter::binary(const ast::Binary& b, const ExprContext& ctx) co
       known = true, v = p_.symbols[s].value->scalar();
     if (known && v == std::floor(v) && std::fabs(v) <= 16)
       return fmt::format("nrt::ipow({}, {})", l, static_cast<int>(v));
+    // A constant multiple of 1/4 (x^1.5, x^0.25): square roots, not a pow call.
+    if (known && 4 * v == std::floor(4 * v) && std::fabs(v) <= 16 &&
+        b.lhs->type.shape == Shape::scalar)
+      return fmt::format("nrt::qpow({}, {})", l, static_cast<int>(4 * v));
     return fmt::format("nrt::pow({}, {})", l, emit(x, ctx));
   }
   static const char* const ops[] = {
@@ -229,7 +238,46 @@ std::string ExprEmitter::vector_lit(const Expr& e, const ast::VectorLit& v,
   return s + "}}";
 }
 
+namespace {
+
+/// Worth a temporary when repeated: an operation or call whose value is not a compile-time
+/// constant (the C++ compiler folds those), not a name, literal or component.
+bool cse_candidate(const Expr& e) {
+  using namespace ast;
+  if (e.type.locality == Locality::constant) return false;
+  if (std::holds_alternative<NumberLit>(e.node) || std::holds_alternative<BoolLit>(e.node) ||
+      std::holds_alternative<NameRef>(e.node) || std::holds_alternative<PairRef>(e.node) ||
+      std::holds_alternative<Member>(e.node))
+    return false;
+  if (const auto* u = std::get_if<Unary>(&e.node)) return u->operand && cse_candidate(*u->operand);
+  if (const auto* c = std::get_if<Call>(&e.node))  // its expansion is the candidate
+    return c->kind != CallKind::function && c->kind != CallKind::pair &&
+           c->kind != CallKind::reduction;
+  return true;
+}
+
+}  // namespace
+
 std::string ExprEmitter::emit(const Expr& e, const ExprContext& ctx) const {
+  if (!ctx.cse) return emit_node(e, ctx);
+  if (ctx.cse->counting) {
+    std::string s = emit_node(e, ctx);
+    if (cse_candidate(e)) {
+      auto& [count, first] = ctx.cse->seen[s];
+      if (count++ == 0) first = &e;
+    }
+    return s;
+  }
+  if (!ctx.cse->names.empty() && cse_candidate(e)) {
+    ExprContext raw = ctx;
+    raw.cse = nullptr;
+    auto it = ctx.cse->names.find(emit_node(e, raw));
+    if (it != ctx.cse->names.end()) return it->second;
+  }
+  return emit_node(e, ctx);
+}
+
+std::string ExprEmitter::emit_node(const Expr& e, const ExprContext& ctx) const {
   using namespace ast;
   if (const auto* n = std::get_if<NumberLit>(&e.node)) return literal(n->value);
   if (const auto* b = std::get_if<BoolLit>(&e.node)) return b->value ? "true" : "false";

@@ -12,6 +12,16 @@
 
 namespace naut::codegen {
 
+/// Common subexpressions of one per-particle equation (fn expansions repeat whole subtrees:
+/// dem.wall's normal force appears three times): a first emission with `counting` set records
+/// every non-trivial subexpression's text; then each repeated one becomes a temporary, and
+/// emission with `names` filled writes the temporary instead of the subtree.
+struct Cse {
+  bool counting = false;
+  std::map<std::string, std::pair<int, const ast::Expr*>> seen;  ///< text -> count, first node
+  std::map<std::string, std::string> names;                      ///< text -> its temporary
+};
+
 /// Where an expression is evaluated.
 struct ExprContext {
   enum class Where { global, particle, pair };
@@ -22,6 +32,7 @@ struct ExprContext {
   bool user_dt = false;            ///< `dt` reads the user's dt (G.dt), not this step's (s.dt)
   bool inline_reductions = false;  ///< reductions not hoisted by lowering are computed in place
   bool setup = false;              ///< in Case::init: params read through s.param
+  Cse* cse = nullptr;              ///< common-subexpression bookkeeping (nullptr: none)
 };
 
 class ExprEmitter {
@@ -29,6 +40,11 @@ class ExprEmitter {
   explicit ExprEmitter(const lower::LoopProgram& lp);
 
   std::string emit(const ast::Expr& e, const ExprContext& ctx) const;
+  /// `e` itself (never replaced by a temporary at its root; its subtrees may be): the
+  /// definition of a common subexpression's temporary.
+  std::string emit_definition(const ast::Expr& e, const ExprContext& ctx) const {
+    return emit_node(e, ctx);
+  }
   /// `e` converted to `target` (scalar → vector/matrix splat).
   std::string emit_as(const ast::Expr& e, const Type& target, const ExprContext& ctx) const;
 
@@ -62,6 +78,7 @@ class ExprEmitter {
   static std::string kernel_struct(int id);
 
  private:
+  std::string emit_node(const ast::Expr& e, const ExprContext& ctx) const;
   std::string name_ref(int symbol, const std::string& spelled, const ExprContext& ctx) const;
   std::string particle_value(int symbol, const char* index, const ExprContext& ctx) const;
   std::string call(const ast::Expr& e, const ast::Call& c, const ExprContext& ctx) const;

@@ -55,7 +55,7 @@ void emit_field_init(Gen& g, int s, const std::vector<int>& snapshot_sets) {
   for (int k : snapshot_sets)
     g.w.line(fmt::format("const bool from{0} = set{0}.loaded({1});", k, cpp_string(sym.name)));
   g.line_directive(sym.decl);
-  g.w.directive("#pragma omp parallel for schedule(static)");
+  g.w.directive("#pragma omp parallel for schedule(static) if (s.n > nrt::parallel_min)");
   g.w.open("for (int i = 0; i < s.n; ++i) {");
   for (int k : snapshot_sets)
     g.w.line(fmt::format("if (from{0} && set{0}.contains(i)) continue;", k));

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -19,8 +20,19 @@ using Where = ExprContext::Where;
 
 namespace {
 
+/// `d_ij^2`, `d_ij^4`, … (written as powers of d2 = |r_ij|^2: no square root needed).
+bool even_distance_power(const ast::Expr& e) {
+  const auto* b = std::get_if<ast::Binary>(&e.node);
+  if (!b || b->op != ast::BinaryOp::pow || !b->lhs || !b->rhs) return false;
+  const auto* base = std::get_if<ast::NameRef>(&b->lhs->node);
+  const auto* k = std::get_if<ast::NumberLit>(&b->rhs->node);
+  return base && base->name == "d_ij" && k && k->value > 0 && k->value <= 16 &&
+         std::fmod(k->value, 2.0) == 0.0;
+}
+
 bool uses_name(const ast::Program& p, const ast::Expr& e, const char* name) {
   if (const auto* n = std::get_if<ast::NameRef>(&e.node); n && n->name == name) return true;
+  if (even_distance_power(e)) return false;  // emitted from d2
   bool found = false;
   lower::for_each_child(e, [&](const ast::Expr& c) { found = found || uses_name(p, c, name); });
   return found;
@@ -57,12 +69,9 @@ class LoopWriter {
     w.line(header());
     w.open("{");
     prologue();
-    if (loop_.body.empty()) {
-      w.directive("#pragma omp parallel for schedule(static)");
-    } else {
+    if (!loop_.body.empty())
       w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
-      w.directive("#pragma omp parallel for schedule(static) reduction(| : bad)");
-    }
+    w.directive(pragma());
     w.open("for (int i = 0; i < n; ++i) {");
     if (!loop_.sums.empty()) sums();
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
@@ -74,6 +83,18 @@ class LoopWriter {
  private:
   const ast::PairInstance& inst(const lower::PairSum& s) const {
     return g_.p.pair_instances.at(s.instance);
+  }
+
+  /// Pair passes hand out small chunks on demand, so a thread whose core is busy with another
+  /// process does not hold up the others (results cannot differ: every i writes only its own
+  /// entries and `bad` is an OR); plain loops are short and memory-bound: static halves.
+  std::string pragma() const {
+    std::string p = loop_.kind == LoopKind::plain
+                        ? "#pragma omp parallel for schedule(static)"
+                        : "#pragma omp parallel for schedule(dynamic, 32)";
+    if (!loop_.body.empty()) p += " reduction(| : bad)";
+    return p + (loop_.kind == LoopKind::plain ? " if (n > nrt::parallel_min)"
+                                              : " if (n > nrt::parallel_min_pair)");
   }
 
   std::string header() const {
@@ -150,24 +171,31 @@ class LoopWriter {
 
   void sums() {
     Writer& w = g_.w;
-    bool need_n = false;
+    bool need_n = false, need_d = loop_.kind == LoopKind::cells;
+    split_ = loop_.kind == LoopKind::all_pairs;
     for (const auto& s : loop_.sums) {
       w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
                          zero_of(g_, s.type)));
       need_n = need_n || instance_uses(g_.p, inst(s), "n_ij");
+      need_d = need_d || need_n || instance_uses(g_.p, inst(s), "d_ij");
+      split_ = split_ && !inst(s).including_self;
     }
     if (loop_.kind == LoopKind::cells) {
       w.line("const int ci = nb.cell_of(i);");
       w.open("for (int o = 0; o < nb.stencil_size(); ++o) {");
       w.line("const int c = ci + nb.stencil(o);");
       w.open("for (int j = nb.cell_begin(c), e = nb.cell_end(c); j < e; ++j) {");
+    } else if (split_) {
+      // j < i, then j > i: a loop body without a branch (it vectorises).
+      w.open("for (int half = 0; half < 2; ++half) {");
+      w.open("for (int j = half ? i + 1 : 0, e = half ? n : i; j < e; ++j) {");
     } else {
       w.open("for (int j = 0; j < n; ++j) {");
     }
     w.line("const V r_ij = P.r[j] - P.r[i];");
     w.line("const double d2 = nrt::dot(r_ij, r_ij);");
     if (loop_.kind == LoopKind::cells) w.line("if (!(d2 < reach2)) continue;");
-    w.line("const double d_ij = std::sqrt(d2);");
+    if (need_d) w.line("const double d_ij = std::sqrt(d2);");
     if (need_n) w.line("const V n_ij = d_ij > 0.0 ? r_ij / d_ij : V{};");
     // Consecutive sums with the same condition share one test (and the compiler their
     // common subexpressions, e.g. a kernel gradient).
@@ -177,15 +205,17 @@ class LoopWriter {
       while (end < loop_.sums.size() && condition(loop_.sums[end]) == cond) ++end;
       if (end == k + 1) {
         sum_body(loop_.sums[k], cond);
+      } else if (lets_agree(k, end)) {
+        shared_body(k, end, cond);
       } else {
-        w.open("if (" + cond + ") {");
+        w.open(cond.empty() ? "{" : "if (" + cond + ") {");
         for (std::size_t m = k; m < end; ++m) sum_body(loop_.sums[m], "");
         w.close();
       }
       k = end;
     }
     w.close();
-    if (loop_.kind == LoopKind::cells) w.close();
+    if (loop_.kind == LoopKind::cells || split_) w.close();
     for (const auto& s : loop_.sums)
       if (s.stored)
         w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
@@ -196,6 +226,7 @@ class LoopWriter {
     const auto& in = inst(s);
     std::string cond;
     if (in.within_kind == ast::WithinKind::all) {
+      if (split_) return "";  // the loop skips j == i
       cond = "j != i";
     } else if (auto it = radius_.find(s.id); it != radius_.end()) {
       cond = "d_ij > 0.0 && d_ij < " + it->second;
@@ -218,17 +249,79 @@ class LoopWriter {
     g_.line_directive(in.sum ? in.sum->range : SourceRange{});
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
-    for (const auto& l : in.lets) {
-      const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
-      w.line(fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
-                         g_.ex.emit_as(*l.value, sym.type, c)));
-    }
+    for (const auto& l : in.lets) w.line(let_text(l));
     w.line(fmt::format("{} += {};", g_.ex.sum_local(s.id), g_.ex.emit_as(*in.sum, s.type, c)));
+    w.close();
+  }
+
+  std::string let_text(const ast::PairInstance::Let& l) const {
+    ExprContext c;
+    c.where = Where::pair;
+    const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
+    return fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
+                       g_.ex.emit_as(*l.value, sym.type, c));
+  }
+
+  /// True when the sums [k, end) never give one let name two different definitions: then they
+  /// can share one block in which each let is computed once (the DEM force and torque pairs
+  /// both need the overlap, stiffness, normal force and contact velocity of the same pair).
+  bool lets_agree(std::size_t k, std::size_t end) const {
+    std::map<std::string, std::string> seen;  // let name -> its definition
+    for (std::size_t m = k; m < end; ++m)
+      for (const auto& l : inst(loop_.sums[m]).lets) {
+        auto [it, fresh] = seen.emplace(g_.ex.let(l.symbol), let_text(l));
+        if (!fresh && it->second != let_text(l)) return false;
+      }
+    return true;
+  }
+
+  /// The sums [k, end) under one `if (cond)`, every distinct let once, in first-use order.
+  void shared_body(std::size_t k, std::size_t end, const std::string& cond) {
+    Writer& w = g_.w;
+    std::string names;
+    for (std::size_t m = k; m < end; ++m)
+      names += (m > k ? ", " : "") +
+               comment_text(inst(loop_.sums[m]).call ? inst(loop_.sums[m]).call->callee : "pair");
+    w.open(fmt::format("{}{{  // {} (shared lets computed once)",
+                       cond.empty() ? "" : "if (" + cond + ") ", names));
+    std::set<std::string> done;
+    ExprContext c;
+    c.where = Where::pair;
+    for (std::size_t m = k; m < end; ++m) {
+      const auto& s = loop_.sums[m];
+      const auto& in = inst(s);
+      g_.line_directive(in.sum ? in.sum->range : SourceRange{});
+      for (const auto& l : in.lets)
+        if (done.insert(g_.ex.let(l.symbol)).second) w.line(let_text(l));
+      w.line(fmt::format("{} += {};  // {}", g_.ex.sum_local(s.id),
+                         g_.ex.emit_as(*in.sum, s.type, c),
+                         comment_text(in.call ? in.call->callee : "pair")));
+    }
     w.close();
   }
 
   std::string target_array(const Assign& a) const {
     return a.buffered ? g_.ex.buffer(a.symbol) : g_.ex.field_array(a.symbol);
+  }
+
+  /// Writes `const T eK = …;` for every subexpression of `rhs` that occurs more than once
+  /// (shortest first, so a longer one uses the shorter ones) and fills `cse.names`.
+  void common_subexpressions(const ast::Expr& rhs, const Type& type, ExprContext c, Cse& cse) {
+    cse.counting = true;
+    c.cse = &cse;
+    (void)g_.ex.emit_as(rhs, type, c);
+    cse.counting = false;
+    std::vector<std::pair<std::string, const ast::Expr*>> repeated;
+    for (const auto& [text, seen] : cse.seen)
+      if (seen.first > 1) repeated.emplace_back(text, seen.second);
+    std::stable_sort(repeated.begin(), repeated.end(),
+                     [](const auto& x, const auto& y) { return x.first.size() < y.first.size(); });
+    for (const auto& [text, e] : repeated) {
+      const std::string name = ExprEmitter::numbered("e", static_cast<int>(cse.names.size()));
+      g_.w.line(fmt::format("const {} {} = {};", g_.ex.value_type(e->type), name,
+                            g_.ex.emit_definition(*e, c)));
+      cse.names.emplace(text, name);
+    }
   }
 
   void tail(const Assign& a, std::size_t k) {
@@ -243,8 +336,12 @@ class LoopWriter {
     const std::string target = target_array(a) + "[i]";
     if (a.buffered && eq.where) w.line(fmt::format("{} = {};", target, old));
     if (eq.where) w.open(fmt::format("if ({}) {{", g_.ex.emit(*eq.where, c)));
+    Cse cse;
+    common_subexpressions(*eq.rhs, a.type, c, cse);
+    c.cse = &cse;
     w.line(fmt::format("const {} v = {};", g_.ex.value_type(a.type),
                        g_.ex.emit_as(*eq.rhs, a.type, c)));
+    c.cse = nullptr;
     w.line(fmt::format("bad |= nrt::is_finite(v) ? 0u : {:#x}u;", 1u << k));
     if (a.history) w.line(fmt::format("{}[i] = {};", g_.ex.history(a.symbol), old));
     w.line(target + " = v;");
@@ -276,6 +373,7 @@ class LoopWriter {
   int number_;
   std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
   std::map<int, std::string> radius_;   ///< sum id -> the variable holding its radius
+  bool split_ = false;  ///< all-pairs loop in two halves around j == i (no j != i test)
 };
 
 void write_global(Gen& g, const lower::GlobalSet& gs) {

@@ -2,7 +2,7 @@
 /// Thresholds below which a particle loop runs serially (an OpenMP fork/join costs microseconds,
 /// and much more on an oversubscribed machine). Generated loops write
 ///   #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)        (per particle)
-///   #pragma omp parallel for schedule(static) if (n > nrt::parallel_min_pair)   (pair passes)
+///   #pragma omp parallel for schedule(dynamic, 32) if (n > nrt::parallel_min_pair)  (pair passes)
 /// Results never depend on this choice: every loop writes only its own particle's entries and
 /// reductions use fixed chunks.
 namespace nrt {

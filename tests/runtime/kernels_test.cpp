@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "nrt/kernels.hpp"
 
@@ -91,3 +92,30 @@ TEST(Kernels, KnownValues) {
 }
 
 }  // namespace
+
+namespace {
+/// Distance in units in the last place between two finite doubles of the same sign.
+long long ulps(double a, double b) {
+  long long x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x > y ? x - y : y - x;
+}
+}  // namespace
+
+TEST(QuarterPower, MatchesPowWithinTwoUlps) {
+  for (int q = -9; q <= 13; ++q)
+    for (double x : {1e-12, 3.7e-5, 0.004, 0.5, 1.0, 1.7, 42.0, 1e7}) {
+      const double want = std::pow(x, q / 4.0);
+      EXPECT_LE(ulps(nrt::qpow(x, q), want), 2) << "x = " << x << ", q = " << q;
+    }
+}
+
+TEST(QuarterPower, EdgeValues) {
+  EXPECT_EQ(nrt::qpow(0.0, 6), 0.0);  // a Hertz overlap of zero
+  EXPECT_EQ(nrt::qpow(0.0, 1), 0.0);
+  EXPECT_EQ(nrt::qpow(2.0, 0), 1.0);
+  EXPECT_EQ(nrt::qpow(3.0, 8), 9.0);
+  EXPECT_TRUE(std::isnan(nrt::qpow(-1.0, 6)));
+  EXPECT_TRUE(std::isinf(nrt::qpow(0.0, -2)));
+}

@@ -188,6 +188,69 @@ TEST(Codegen, FusedAndUnfusedGiveDifferentLoopsSameEquations) {
   EXPECT_EQ(count(two, "nb.stencil_size()"), 2u);
 }
 
+std::size_t count_of(const std::string& s, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(Codegen, ParallelLoopsHaveThresholdsAndPairPassesBalanceLoad) {
+  Fixture f;
+  build_case(f);
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(dynamic, 32) reduction(| : bad) "
+                             "if (n > nrt::parallel_min_pair)"));
+  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(static) reduction(| : bad) "
+                             "if (n > nrt::parallel_min)"));
+  EXPECT_THAT(cpp, HasSubstr("schedule(static) if (s.n > nrt::parallel_min)"));  // create()
+  // Every parallel loop has an if clause.
+  EXPECT_EQ(count_of(cpp, "#pragma omp parallel for"), count_of(cpp, "nrt::parallel_min"));
+}
+
+TEST(Codegen, RepeatedSubexpressionsOfAnEquationAreComputedOnce) {
+  Fixture f;
+  f.b.field("c");
+  f.b.field("q");
+  auto cc = [&] { return B::mul(f.b.name("c"), B::add(f.b.name("c"), B::num(1))); };
+  f.b.eq("q", B::add(B::mul(cc(), cc()), cc()));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("const double e0 = (P.f_c[i] + 1.0);"));
+  EXPECT_THAT(cpp, HasSubstr("const double e1 = (P.f_c[i] * e0);"));
+  EXPECT_THAT(cpp, HasSubstr("const double v = ((e1 * e1) + e1);"));
+  EXPECT_EQ(count_of(cpp, "(P.f_c[i] + 1.0)"), 1u);
+}
+
+TEST(Codegen, QuarterPowersAndEvenDistancePowersAvoidPow) {
+  Fixture f;
+  f.b.field("c");
+  f.b.field("q");
+  f.b.field("a");
+  f.b.eq("q", B::bin(ast::BinaryOp::pow, f.b.name("c"), B::num(1.5)));
+  f.b.eq("a", f.b.pair(B::bin(ast::BinaryOp::pow, f.b.name("d_ij"), B::num(2))));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("nrt::qpow(P.f_c[i], 6)"));
+  EXPECT_THAT(cpp, HasSubstr("s0 += d2;"));
+  EXPECT_THAT(cpp, Not(HasSubstr("nrt::pow(")));
+}
+
+TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranch) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("a");
+  f.b.eq("a", f.b.pair(f.b.at("m", Side::j), ast::WithinKind::all));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("for (int half = 0; half < 2; ++half) {"));
+  EXPECT_THAT(cpp, HasSubstr("for (int j = half ? i + 1 : 0, e = half ? n : i; j < e; ++j) {"));
+  EXPECT_THAT(cpp, Not(HasSubstr("j != i")));
+  EXPECT_THAT(cpp, Not(HasSubstr("std::sqrt(d2)")));  // the sum needs no distance
+  Fixture self;
+  self.b.field("m");
+  self.b.field("a");
+  self.b.eq("a", self.b.pair(self.b.at("m", Side::j), ast::WithinKind::all, nullptr, nullptr,
+                             /*including_self=*/true));
+  EXPECT_THAT(self.generate(), HasSubstr("for (int j = 0; j < n; ++j) {"));
+}
+
 /// The generated C++ compiles against the runtime headers (syntax and types only).
 TEST(Codegen, GeneratedCaseCompiles) {
   Fixture f("dir/we\"ird\\\n#include <x>.ntl");  // a hostile file name in every #line
