@@ -207,11 +207,21 @@ struct Item {
   std::vector<std::string> comments;  ///< full-line comments before it, without `//`
 };
 
+/// A comment as written: `// …` (without the line break) or `/* … */`.
+struct Comment {
+  std::string text;
+  SourceRange range;
+  bool trailing = false;  ///< code precedes it on its first line
+};
+
 /// One parsed file: the case or a `use`d module.
 struct Module {
   std::string name;  ///< module name (file stem); the case's own file stem for the case
   std::uint32_t file = 0;
   std::vector<Item> items;
+  /// Every comment of the file in source order (the parser fills it; the printer puts each
+  /// back by its position and then ignores Item/Equation::comments, which the importer uses).
+  std::vector<Comment> comments;
 };
 
 }  // namespace naut::ast

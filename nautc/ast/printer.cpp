@@ -1,8 +1,11 @@
 // AST printer (printer.hpp): conventional `.ntl`, minimal parentheses, stable under re-parsing.
 #include "ast/printer.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <compare>
+#include <iterator>
 
 namespace naut::ast {
 namespace {
@@ -206,19 +209,83 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+/// A position in the source, ordered by line then column.
+struct Pos {
+  std::uint32_t line = 0, col = 0;
+  friend auto operator<=>(const Pos&, const Pos&) = default;
+};
+Pos start_of(const SourceRange& r) {
+  return {r.line, r.col};
+}
+Pos end_of(const SourceRange& r) {
+  return {r.end_line, r.end_col};
+}
+
+/// One printed line and the source it comes from, with the comments placed on it.
+struct Anchor {
+  Pos start, end;
+  std::vector<const Comment*> leading;   ///< printed on their own lines before it
+  std::vector<const Comment*> trailing;  ///< printed after it, on the same line
+};
+
+/// Places every comment of `comments` on an anchor (or at the end of the file): a trailing
+/// comment after the last line that starts before it; any other comment before the line it
+/// lies in, else before the next line.
+void place_comments(const std::vector<Comment>& comments, std::vector<Anchor>& anchors,
+                    std::vector<const Comment*>& at_end) {
+  for (const Comment& c : comments) {
+    const Pos p = start_of(c.range);
+    auto next =
+        std::find_if(anchors.begin(), anchors.end(), [&](const Anchor& a) { return a.start > p; });
+    if (c.trailing && next != anchors.begin()) {
+      std::prev(next)->trailing.push_back(&c);
+    } else if (next != anchors.begin() && std::prev(next)->end > p) {
+      std::prev(next)->leading.push_back(&c);
+    } else if (next != anchors.end()) {
+      next->leading.push_back(&c);
+    } else {
+      at_end.push_back(&c);
+    }
+  }
+}
+
+std::string comment_text(const Comment& c) {
+  std::string t = c.text;
+  if (t.rfind("//", 0) == 0)
+    while (!t.empty() && (t.back() == ' ' || t.back() == '\t' || t.back() == '\r')) t.pop_back();
+  return t;
+}
+
 class ModulePrinter {
  public:
   std::string out;
 
   void module(const Module& m) {
-    for (std::size_t k = 0; k < m.items.size(); ++k) {
-      if (k > 0 && blank_between(m.items[k - 1], m.items[k])) out += '\n';
-      comments(m.items[k].comments, "");
-      std::visit([&](const auto& n) { item(n); }, m.items[k].node);
+    positional_ = !m.comments.empty();
+    if (positional_) {  // a dry run finds the printed lines, then the comments are placed
+      collecting_ = true;
+      items(m);
+      collecting_ = false;
+      out.clear();
+      place_comments(m.comments, anchors_, at_end_);
     }
+    items(m);
+    if (at_end_.empty()) return;
+    if (!m.items.empty()) out += '\n';
+    for (const Comment* c : at_end_) out += comment_text(*c) + "\n";
   }
 
  private:
+  void items(const Module& m) {
+    cur_ = 0;
+    for (std::size_t k = 0; k < m.items.size(); ++k) {
+      const Item& it = m.items[k];
+      if (k > 0 && blank_between(m.items[k - 1], it, has_leading(it.comments))) out += '\n';
+      if (!positional_) comments(it.comments, "");
+      item_ = &it;
+      std::visit([&](const auto& n) { item(n); }, it.node);
+    }
+  }
   static bool is_block(const Item& i) {
     return std::holds_alternative<DomainDecl>(i.node) || std::holds_alternative<PairDecl>(i.node) ||
            std::holds_alternative<StepDecl>(i.node);
@@ -227,9 +294,38 @@ class ModulePrinter {
     if (auto* g = std::get_if<GlobalDecl>(&i.node)) return 100 + static_cast<int>(g->kind);
     return static_cast<int>(i.node.index());
   }
-  static bool blank_between(const Item& a, const Item& b) {
-    return group(a) != group(b) || is_block(a) || is_block(b) || !b.comments.empty();
+  static bool blank_between(const Item& a, const Item& b, bool commented) {
+    return group(a) != group(b) || is_block(a) || is_block(b) || commented;
   }
+  /// Whether the next line printed has comments before it.
+  bool has_leading(const std::vector<std::string>& attached) const {
+    if (!positional_) return !attached.empty();
+    return !collecting_ && cur_ < anchors_.size() && !anchors_[cur_].leading.empty();
+  }
+
+  /// Starts a printed line that comes from source [start, end): its leading comments first.
+  /// `comments_indent`: of the leading comments, when not `indent`.
+  void begin(Pos start, Pos end, const char* indent, const char* comments_indent = nullptr) {
+    if (collecting_) anchors_.push_back({start, end, {}, {}});
+    if (positional_ && !collecting_)
+      for (const Comment* c : anchors_[cur_].leading)
+        out += (comments_indent ? comments_indent : indent) + comment_text(*c) + "\n";
+    out += indent;
+  }
+  void begin(const SourceRange& r, const char* indent) { begin(start_of(r), end_of(r), indent); }
+  /// Ends the line begun last: its trailing comments (block comments before line comments).
+  void end() {
+    if (positional_ && !collecting_) {
+      const auto& t = anchors_[cur_].trailing;
+      for (int pass = 0; pass < 2; ++pass)
+        for (const Comment* c : t)
+          if ((c->text.rfind("//", 0) == 0) == (pass == 1)) out += "  " + comment_text(*c);
+    }
+    if (positional_) ++cur_;
+    out += '\n';
+  }
+  /// A one-line item.
+  void begin_item() { begin(item_->range, ""); }
 
   void comments(const std::vector<std::string>& lines, const char* indent) {
     for (const std::string& c : lines) {
@@ -249,14 +345,24 @@ class ModulePrinter {
     for (std::size_t k = 0; k < ids.size(); ++k) out += (k ? ", " : "") + ids[k].name;
   }
 
-  void item(const Dimensions& d) { out += "dimensions " + std::to_string(d.value) + "\n"; }
-  void item(const Use& u) { out += "use " + u.module.name + "\n"; }
+  void item(const Dimensions& d) {
+    begin_item();
+    out += "dimensions " + std::to_string(d.value);
+    end();
+  }
+  void item(const Use& u) {
+    begin_item();
+    out += "use " + u.module.name;
+    end();
+  }
   void item(const Seed& s) {
+    begin_item();
     out += "seed ";
     expr(s.value);
-    out += '\n';
+    end();
   }
   void item(const GlobalDecl& g) {
+    begin_item();
     out += g.kind == GlobalKind::const_  ? "const "
            : g.kind == GlobalKind::param ? "param "
                                          : "var ";
@@ -264,26 +370,40 @@ class ModulePrinter {
       out += (k ? ", " : "") + g.items[k].name.name + " = ";
       expr(g.items[k].value);
     }
-    out += '\n';
+    end();
   }
   void item(const FieldDecl& f) {
+    begin_item();
     out += "field " + f.name.name;
     if (f.shape) out += std::string(" : ") + shape_word(*f.shape);
     out += " = ";
     expr(f.init);
     if (f.antisymmetric) out += " antisymmetric";
-    out += '\n';
+    end();
+  }
+  /// The `}` line closing a block item whose `}` ends at `close`; `from`: where its source
+  /// line starts.
+  void close_block(Pos from, Pos close) {
+    begin(from, close, "", "  ");
+    out += "}";
   }
   void item(const DomainDecl& d) {
-    out += "domain {\n";
+    const Pos head = start_of(item_->range);
+    begin(head, head, "");
+    out += "domain {";
+    end();
     for (const DomainEntry& e : d.entries) {
-      out += "  " + e.key.name + " = ";
+      begin(start_of(e.key.range), e.value ? end_of(e.value->range) : end_of(e.key.range), "  ");
+      out += e.key.name + " = ";
       expr(e.value);
-      out += '\n';
+      end();
     }
-    out += "}\n";
+    const Pos close = end_of(item_->range);
+    close_block({close.line, close.col > 1 ? close.col - 1 : 0}, close);
+    end();
   }
   void item(const ParticlesDecl& p) {
+    begin_item();
     out += "particles " + p.name.name + " = ";
     if (p.source == SetSource::lattice) {
       out += "lattice(";
@@ -300,16 +420,19 @@ class ModulePrinter {
       out += " gid = ";
       expr(p.gid);
     }
-    out += '\n';
+    end();
   }
   void item(const FnDecl& f) {
+    begin_item();
     out += "fn " + f.name.name + "(";
     idents(f.params);
     out += ") = ";
     expr(f.body);
-    out += '\n';
+    end();
   }
   void item(const PairDecl& p) {
+    const Pos head = start_of(item_->range);
+    begin(head, head, "");
     out += "pair " + p.name.name + "(";
     idents(p.params);
     out += std::string(") : ") + shape_word(p.result) + " within ";
@@ -317,28 +440,36 @@ class ModulePrinter {
     if (p.within_kind == WithinKind::all) out += "all";
     if (p.within_kind == WithinKind::expr) expr(p.within);
     if (p.including_self) out += " including self";
-    out += " {\n";
+    out += " {";
+    end();
     for (const LetStmt& l : p.lets) {
-      out += "  let " + l.name.name + " = ";
+      begin(l.range, "  ");
+      out += "let " + l.name.name + " = ";
       expr(l.value);
-      out += '\n';
+      end();
     }
-    out += "  sum ";
+    const SourceRange sum = p.sum ? p.sum->range : item_->range;
+    begin(sum, "  ");
+    out += "sum ";
     expr(p.sum);
-    out += "\n}";
+    end();
+    close_block({sum.end_line + 1, 0}, end_of(item_->range));
     if (p.plus) {
       out += " plus ";
       expr(p.plus);
     }
-    out += '\n';
+    end();
   }
   void item(const StepDecl& s) {
-    out += "step {\n";
+    const Pos head = start_of(item_->range);
+    begin(head, head, "");
+    out += "step {";
+    end();
     for (std::size_t k = 0; k < s.equations.size(); ++k) {
       const Equation& e = s.equations[k];
-      if (k > 0 && !e.comments.empty()) out += '\n';
-      comments(e.comments, "  ");
-      out += "  ";
+      if (k > 0 && has_leading(e.comments)) out += '\n';
+      if (!positional_) comments(e.comments, "  ");
+      begin(e.range, "  ");
       if (e.name) out += e.name->name + ": ";
       out += e.lhs.name + " = ";
       expr(e.rhs);
@@ -346,17 +477,21 @@ class ModulePrinter {
         out += " where ";
         expr(e.where);
       }
-      out += '\n';
+      end();
     }
-    out += "}\n";
+    const Pos close = end_of(item_->range);
+    close_block({close.line, close.col > 1 ? close.col - 1 : 0}, close);
+    end();
   }
   void item(const RunDecl& r) {
+    begin_item();
     out += r.kind == RunKind::until_time ? "run until t >= " : "run for ";
     expr(r.value);
     if (r.kind == RunKind::steps) out += " steps";
-    out += '\n';
+    end();
   }
   void item(const OutputDecl& o) {
+    begin_item();
     out += "output every ";
     expr(o.every);
     if (o.format) out += " as " + o.format->name;
@@ -364,8 +499,14 @@ class ModulePrinter {
       out += " fields ";
       idents(o.fields);
     }
-    out += '\n';
+    end();
   }
+
+  bool positional_ = false, collecting_ = false;
+  std::vector<Anchor> anchors_;
+  std::vector<const Comment*> at_end_;
+  std::size_t cur_ = 0;
+  const Item* item_ = nullptr;
 };
 
 }  // namespace

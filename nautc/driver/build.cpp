@@ -56,6 +56,17 @@ int report_ice(const std::string& log, std::ostream& err) {
 
 }  // namespace
 
+std::string with_optional_headers(std::string source) {
+  if (source.find("nrt::eigvals(") == std::string::npos ||
+      source.find("#include \"nrt/linalg.hpp\"") != std::string::npos)
+    return source;
+  std::size_t at = source.find("#include \"nrt/");
+  if (at == std::string::npos) at = source.find("#include");
+  if (at == std::string::npos) at = 0;
+  source.insert(at, "#include \"nrt/linalg.hpp\"  // eigvals(): Eigen\n");
+  return source;
+}
+
 std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions& opts) {
   std::vector<std::string> f = compiler_command();
   f.push_back("-std=c++20");
@@ -64,6 +75,9 @@ std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions&
   if (opts.native) f.push_back("-march=native");
   if (opts.debug) f.push_back("-g");
   f.push_back("-fopenmp");
+  // Nothing reads errno; without it sqrt/pow need not keep a scalar error path, so loops with
+  // a sqrt vectorise (gravity 16k: 3x; DEM bed: -17%).
+  f.push_back("-fno-math-errno");
   f.push_back("-w");  // generated code is ours: its warnings are not the user's business
   f.push_back("-I" + layout.runtime_dir);
   for (const char* inc : {"/usr/include/eigen3", "/usr/include/hdf5/serial"}) {

@@ -25,6 +25,11 @@ struct BuildOptions {
   bool verbose = false;  ///< say on stderr whether the cache hit and what ran
 };
 
+/// `source` with the optional runtime headers it needs and the code generator does not include:
+/// nrt/linalg.hpp (Eigen) when it calls nrt::eigvals(), inserted before its first runtime
+/// #include. Other sources are returned unchanged (they never pay for Eigen).
+std::string with_optional_headers(std::string source);
+
 /// The compiler command (without source and output): what the cache key is made of.
 std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions& opts);
 

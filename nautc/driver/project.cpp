@@ -41,7 +41,7 @@ add_subdirectory(runtime)
 
 add_executable({0} {0}.cpp)
 target_link_libraries({0} PRIVATE nrt)
-target_compile_options({0} PRIVATE -O{2})
+target_compile_options({0} PRIVATE -O{2} -fno-math-errno)
 if(NAUT_NATIVE)
   target_compile_options({0} PRIVATE -march=native)
 endif()

@@ -85,6 +85,26 @@ void emit(const ParseState& s, std::vector<PendingDiag>& pending, Diagnostics& d
   }
 }
 
+// --- comment side channel (owned by the printer's engineer): every comment token, in order.
+bool is_comment(const parse_detail::Tok& t, std::string_view text) {
+  return t.hidden && text.size() >= 2 && text[0] == '/' && (text[1] == '/' || text[1] == '*');
+}
+void collect_comments(const ParseState& s, ast::Module& module) {
+  for (std::size_t k = 0; k < s.toks.size(); ++k) {
+    const parse_detail::Tok& t = s.toks[k];
+    if (!is_comment(t, s.text_of(t))) continue;
+    // Trailing: code ends on the comment's first line, or a trailing comment ends there.
+    bool trailing = false;
+    for (std::size_t j = k; j-- > 0 && s.toks[j].end_line == t.line;) {
+      const bool comment = is_comment(s.toks[j], s.text_of(s.toks[j]));
+      trailing = comment ? module.comments.back().trailing
+                         : s.text_of(s.toks[j]).find('\n') == std::string_view::npos;
+      break;
+    }
+    module.comments.push_back({std::string(s.text_of(t)), s.range(t), trailing});
+  }
+}
+
 }  // namespace
 
 ast::Module parse_module(std::uint32_t file, Diagnostics& diags, const ParseOptions& opts) {
@@ -108,6 +128,7 @@ ast::Module parse_module(std::uint32_t file, Diagnostics& diags, const ParseOpti
   state.opts.max_depth = std::clamp(state.opts.max_depth, 1, 10000);
   state.opts.max_operators = std::clamp(state.opts.max_operators, 1, 100000);
   with_big_stack([&] { parse_all(state, module); });
+  collect_comments(state, module);
   emit(state, state.diags, diags);
   return module;
 }

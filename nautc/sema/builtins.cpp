@@ -45,6 +45,7 @@ constexpr std::array table = {
     Builtin{"inverse", 1, R::matrix_unary, false},
     Builtin{"trace", 1, R::matrix_scalar, false},
     Builtin{"det", 1, R::matrix_scalar, false},
+    Builtin{"eigvals", 1, R::matrix_vector, false},
     Builtin{"identity", 0, R::identity, false},
     Builtin{"if", 3, R::if_, false},
     Builtin{"rand", 2, R::rand, false},

@@ -47,6 +47,7 @@ enum class BuiltinRule : unsigned char {
   outer,           ///< (v, v) → M
   matrix_unary,    ///< M → M (transpose, inverse)
   matrix_scalar,   ///< M → s (trace, det)
+  matrix_vector,   ///< M → v (eigvals: the symmetric part's eigenvalues, ascending)
   identity,        ///< () → M
   if_,             ///< (b, T, T) → T
   rand,            ///< (s, s) → s, per-particle

@@ -37,6 +37,13 @@ bool Context::add(Severity s, SourceRange range, const std::string& message) {
   return true;
 }
 
+bool Context::has_errors() const {
+  if (diags.has_errors()) return true;
+  for (const Pending& p : pending_)
+    if (p.severity == Severity::error) return true;
+  return false;
+}
+
 bool Context::error(SourceRange range, const std::string& message) {
   return add(Severity::error, range, message);
 }

@@ -73,6 +73,8 @@ class Context {
   /// checked once per call). Returns whether it was reported (attach notes only then).
   bool error(SourceRange range, const std::string& message);
   bool warning(SourceRange range, const std::string& message);
+  /// Whether an error was reported (by sema or before it).
+  bool has_errors() const;
   /// A note for the diagnostic reported last.
   void note(SourceRange range, const std::string& message);
   /// While checking a fn expansion: errors reported outside the call's own range (in the fn

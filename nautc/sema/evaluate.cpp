@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "nrt/linalg.hpp"
 #include "sema/kernels.hpp"
 
 namespace naut::sema {
@@ -87,6 +88,31 @@ ConstValue inverse(const ConstValue& m, double det) {
       }
   }
   return out;
+}
+
+/// eigvals() of a constant matrix, with the runtime's own code (nrt/linalg.hpp).
+template <int D>
+ConstValue eigenvalues_of(const ConstValue& a) {
+  nrt::Mat<D> m{};
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) m.m[r][c] = a.v[static_cast<std::size_t>(r * D + c)];
+  const nrt::Vec<D> e = nrt::eigvals(m);
+  ConstValue out;
+  out.type = Type::vector(D);
+  for (int k = 0; k < D; ++k) out.v[static_cast<std::size_t>(k)] = e.c[k];
+  return out;
+}
+std::optional<ConstValue> eigenvalues(const ConstValue& a) {
+  switch (a.type.dim) {
+    case 1:
+      return eigenvalues_of<1>(a);
+    case 2:
+      return eigenvalues_of<2>(a);
+    case 3:
+      return eigenvalues_of<3>(a);
+    default:
+      return std::nullopt;
+  }
 }
 
 class Evaluator {
@@ -300,6 +326,12 @@ Opt Evaluator::call_vector(const std::string& name, const std::vector<ConstValue
   const ConstValue& x = a[0];
   const int d = x.type.dim;
   auto v = [&](const ConstValue& c, int k) { return c.v[static_cast<std::size_t>(k)]; };
+  const bool with_matrix =
+      a.size() == 2 && (x.type.shape == Shape::matrix || a[1].type.shape == Shape::matrix);
+  if (name == "dot" && with_matrix && x.type.shape == Shape::vector)  // v^T M = M^T v
+    return multiply(*call_vector("transpose", {a[1]}), x);
+  if ((name == "dot" && with_matrix) || (name == "outer" && (is_scalar(x) || is_scalar(a[1]))))
+    return multiply(x, a[1]);
   if (name == "dot" || name == "norm") {
     const ConstValue& y = name == "dot" ? a[1] : x;
     double s = 0;
@@ -332,6 +364,7 @@ Opt Evaluator::call_vector(const std::string& name, const std::vector<ConstValue
       for (int c = 0; c < d; ++c) out.v[static_cast<std::size_t>(r * d + c)] = v(x, r) * v(a[1], c);
     return out;
   }
+  if (name == "eigvals") return eigenvalues(x);
   if (name == "transpose" || name == "trace") {
     ConstValue out = tensor(x.type);
     double tr = 0;

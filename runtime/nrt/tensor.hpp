@@ -247,6 +247,45 @@ constexpr Mat<D> outer(const Vec<D>& a, const Vec<D>& b) {
     for (int c = 0; c < D; ++c) out.m[r][c] = a.c[r] * b.c[c];
   return out;
 }
+/// dot() of a matrix: M v, v^T M (= M^T v) and the matrix product M N.
+template <int D>
+constexpr Vec<D> dot(const Mat<D>& a, const Vec<D>& v) {
+  return a * v;
+}
+template <int D>
+constexpr Vec<D> dot(const Vec<D>& v, const Mat<D>& a) {
+  Vec<D> out{};
+  for (int c = 0; c < D; ++c) {
+    double s = v.c[0] * a.m[0][c];
+    for (int k = 1; k < D; ++k) s += v.c[k] * a.m[k][c];
+    out.c[c] = s;
+  }
+  return out;
+}
+template <int D>
+constexpr Mat<D> dot(const Mat<D>& a, const Mat<D>& b) {
+  return a * b;
+}
+/// outer() with a scalar scales the other argument (the tensor product with a scalar).
+constexpr double outer(double a, double b) {
+  return a * b;
+}
+template <int D>
+constexpr Vec<D> outer(double s, const Vec<D>& v) {
+  return s * v;
+}
+template <int D>
+constexpr Vec<D> outer(const Vec<D>& v, double s) {
+  return v * s;
+}
+template <int D>
+constexpr Mat<D> outer(double s, const Mat<D>& a) {
+  return s * a;
+}
+template <int D>
+constexpr Mat<D> outer(const Mat<D>& a, double s) {
+  return a * s;
+}
 constexpr double emul(double a, double b) {
   return a * b;
 }

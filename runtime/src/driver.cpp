@@ -49,6 +49,7 @@ struct Schedule {
   double next_out = 0.0;
   std::int64_t out_index = 0;
   std::int64_t last_written_step = -1;
+  OutputClock clock;  ///< next_out = anchor + k * interval (no accumulated rounding)
 };
 
 class Driver {
@@ -138,6 +139,9 @@ int Driver::restore_from(const std::string& file) {
     return g ? g->value[0] : fallback;
   };
   sched_.next_out = state("next_output", s_.t);
+  if (snap.find_state("output_count"))
+    sched_.clock.restore({state("output_anchor", 0.0), state("output_interval", 0.0),
+                          static_cast<std::int64_t>(state("output_count", 0.0))});
   sched_.out_index = snap.output_index + 1;
   sched_.last_written_step = s_.step;
   s_.next_id = static_cast<std::int64_t>(state("next_id", static_cast<double>(s_.n)));
@@ -179,7 +183,7 @@ int Driver::prepare() {
 bool Driver::schedule_next_output() {
   const double dt_out = h_.output_interval();
   if (dt_out > 0.0 && !std::isnan(dt_out)) {
-    sched_.next_out = s_.t + dt_out;
+    sched_.next_out = sched_.clock.next(s_.t, dt_out);
     // An output that rounding puts a hair before the end time is the end-time output.
     if (std::abs(end_time_ - sched_.next_out) <= 1e-9 * dt_out) sched_.next_out = end_time_;
     return true;
@@ -208,6 +212,10 @@ int Driver::write_output() {
     v.state.push_back(g);
   };
   add("next_output", sched_.next_out);
+  const OutputClock::State clock = sched_.clock.state();
+  add("output_anchor", clock.anchor);
+  add("output_interval", clock.interval);
+  add("output_count", static_cast<double>(clock.count));
   add("next_id", static_cast<double>(s_.next_id));
   add("removed", static_cast<double>(s_.removed));
   add("seed_lo", static_cast<double>(s_.seed & 0xffffffffULL));
@@ -307,7 +315,8 @@ int Driver::numerical_failure(std::int64_t failed_step) {
   const std::string message = s_.error();
   if (in_step_) {
     backup_.load(s_);
-    sched_ = Schedule{backup_sched_.next_out, sched_.out_index, sched_.last_written_step};
+    sched_ = Schedule{backup_sched_.next_out, sched_.out_index, sched_.last_written_step,
+                      backup_sched_.clock};
     s_.clear_error();
     in_step_ = false;
     while (s_.step < failed_step)
@@ -344,10 +353,8 @@ void Driver::summary() {
   const double wall = seconds_since(wall_start_);
   if (s_.profiling) print_profile(seconds_since(program_start_));
   const std::int64_t steps = s_.step - step_start_;
-  std::printf("%d particles, %lld steps, %s s simulated in %s s wall: %s particle-steps/s\n", s_.n,
-              static_cast<long long>(steps), fmt::format("{:g}", s_.t - t_start_).c_str(),
-              fmt::format("{:.3g}", wall).c_str(),
-              progress::rate(wall > 0 ? particle_steps_ / wall : 0.0).c_str());
+  std::printf("%s\n",
+              progress::summary_line(s_.n, steps, s_.t - t_start_, wall, particle_steps_).c_str());
   std::fflush(stdout);
 }
 

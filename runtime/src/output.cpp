@@ -1,11 +1,47 @@
 // The output series: one writer call per output step plus the collection file.
 #include "output.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <string_view>
+#include <system_error>
 
 namespace nrt {
+
+double multiple(std::int64_t k, double interval) {
+  const double plain = static_cast<double>(k) * interval;
+  // interval = digits / 10^scale exactly as its shortest decimal form says (0.1 = 1 / 10).
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, interval, std::chars_format::scientific);
+  if (res.ec != std::errc() || !(interval > 0.0) || k < 0) return plain;
+  const std::string_view text(buf, static_cast<std::size_t>(res.ptr - buf));
+  const std::size_t e = text.find('e');
+  std::int64_t digits = 0;
+  int n_frac = -1;  // digits after the point
+  for (char c : text.substr(0, e)) {
+    if (c == '.') {
+      n_frac = 0;
+      continue;
+    }
+    digits = digits * 10 + (c - '0');
+    if (n_frac >= 0) ++n_frac;
+  }
+  const int scale = std::max(n_frac, 0) - std::atoi(text.data() + e + 1);
+  constexpr std::int64_t exact = std::int64_t{1} << 53;  // integers a double holds exactly
+  if (scale <= 0 || scale > 22 || digits >= exact || (k != 0 && digits > exact / k)) return plain;
+  double pow10 = 1.0;
+  for (int s = 0; s < scale; ++s) pow10 *= 10.0;  // exact up to 1e22
+  return static_cast<double>(digits * k) / pow10;
+}
+
+double OutputClock::next(double now, double interval) {
+  if (st_.count == 0 || interval != st_.interval) st_ = {now, interval, 0};
+  ++st_.count;
+  return st_.anchor + multiple(st_.count, st_.interval);
+}
 
 std::optional<io::Error> Output::open(Format format, const std::string& dir,
                                       const std::string& name, bool restart,

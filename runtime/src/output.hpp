@@ -13,6 +13,30 @@
 
 namespace nrt {
 
+/// k * interval, rounded as if computed in decimal when the interval has a short decimal form
+/// (multiple(3, 0.1) is 0.3, not 0.30000000000000004); else the plain product.
+double multiple(std::int64_t k, double interval);
+
+/// The output times: the k-th output after the anchor is at anchor + multiple(k, interval), so
+/// rounding never accumulates; when the interval changes value the schedule is re-anchored at
+/// the output that saw the change.
+class OutputClock {
+ public:
+  /// The time of the output after the one at `now` (an output time, or the start), with the
+  /// interval `interval` (> 0) evaluated at `now`.
+  double next(double now, double interval);
+  /// The schedule's state, for a restart that continues it bit for bit.
+  struct State {
+    double anchor = 0.0, interval = 0.0;
+    std::int64_t count = 0;  ///< outputs scheduled since the anchor (0: not started)
+  };
+  State state() const { return st_; }
+  void restore(const State& s) { st_ = s; }
+
+ private:
+  State st_;
+};
+
 class Output {
  public:
   std::optional<io::Error> open(Format format, const std::string& dir, const std::string& name,

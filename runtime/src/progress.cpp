@@ -23,29 +23,46 @@ std::string rate(double x) {
 Reporter::Reporter(bool tty, bool quiet) : tty_(tty), quiet_(quiet) {}
 
 void Reporter::start(double t0, std::int64_t step0, double t_end, std::int64_t end_steps) {
-  t0_ = t0;
-  step0_ = step0;
-  t_end_ = t_end;
-  end_steps_ = end_steps;
+  run_ = {t0, t_end, step0, end_steps};
   start_ = last_ = std::chrono::steady_clock::now();
+}
+
+double fraction_done(const Span& run, double t, std::int64_t step) {
+  double done = -1.0;
+  if (std::isfinite(run.t_end) && run.t_end > run.t0) done = (t - run.t0) / (run.t_end - run.t0);
+  if (run.end_steps > run.step0) {
+    const double by_steps =
+        static_cast<double>(step - run.step0) / static_cast<double>(run.end_steps - run.step0);
+    done = std::max(done, by_steps);
+  }
+  return done < 0.0 ? -1.0 : std::min(done, 1.0);
+}
+
+std::string progress_line(const Span& run, double t, std::int64_t step, double particle_steps,
+                          double wall) {
+  std::string s = fmt::format("t = {:.6g}", t);
+  if (std::isfinite(run.t_end)) s += fmt::format(" / {:g}", run.t_end);
+  if (run.end_steps >= 0)
+    s += fmt::format(", step {} / {}", step, run.end_steps);
+  else
+    s += fmt::format(", step {}", step);
+  s += fmt::format(", {} particle-steps/s", rate(wall > 0 ? particle_steps / wall : 0.0));
+  const double done = fraction_done(run, t, step);
+  if (done > 0.0) s += fmt::format(", ETA {:.1f} s", wall * (1.0 - done) / done);
+  return s;
+}
+
+std::string summary_line(int particles, std::int64_t steps, double simulated, double wall,
+                         double particle_steps) {
+  return fmt::format(
+      "{} particles, {} steps, {:g} s simulated in {:.3g} s wall: {} particle-steps/s", particles,
+      steps, simulated, wall, rate(wall > 0 ? particle_steps / wall : 0.0));
 }
 
 std::string Reporter::line(double t, std::int64_t step, double particle_steps) const {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  std::string s = fmt::format("t = {:.6g}", t);
-  if (std::isfinite(t_end_)) s += fmt::format(" / {:g}", t_end_);
-  s += fmt::format(", step {}, {} particle-steps/s", step,
-                   rate(wall > 0 ? particle_steps / wall : 0.0));
-  double done = -1.0;  // fraction of the run done
-  if (std::isfinite(t_end_) && t_end_ > t0_) done = (t - t0_) / (t_end_ - t0_);
-  if (end_steps_ > step0_) {
-    const double by_steps =
-        static_cast<double>(step - step0_) / static_cast<double>(end_steps_ - step0_);
-    done = done < 0 ? by_steps : std::max(done, by_steps);
-  }
-  if (done > 0.0 && done <= 1.0) s += fmt::format(", ETA {:.1f} s", wall * (1.0 - done) / done);
-  return s;
+  return progress_line(run_, t, step, particle_steps, wall);
 }
 
 void Reporter::step(double t, std::int64_t step, double particle_steps) {

@@ -11,6 +11,25 @@ namespace nrt::progress {
 /// for 0.
 std::string rate(double x);
 
+/// Where a run started and where it ends (by time, by steps or both).
+struct Span {
+  double t0 = 0.0, t_end = 0.0;  ///< t_end may be inf
+  std::int64_t step0 = 0;
+  std::int64_t end_steps = -1;  ///< the step count it stops at (case end or --max-steps), -1: none
+};
+
+/// The fraction of the run done at (t, step): the larger of the time and the step fraction
+/// (the limit reached first), in [0, 1]; -1 when neither limit is known.
+double fraction_done(const Span& run, double t, std::int64_t step);
+
+/// "t = 0.25 / 1, step 500, 1.40e6 particle-steps/s, ETA 3.0 s" after `wall` seconds.
+std::string progress_line(const Span& run, double t, std::int64_t step, double particle_steps,
+                          double wall);
+
+/// "567 particles, 2000 steps, 1 s simulated in 0.81 s wall: 1.40e6 particle-steps/s".
+std::string summary_line(int particles, std::int64_t steps, double simulated, double wall,
+                         double particle_steps);
+
 class Reporter {
  public:
   /// `tty`: stderr is a terminal; `quiet`: print nothing.
@@ -28,8 +47,7 @@ class Reporter {
   std::string line(double t, std::int64_t step, double particle_steps) const;
   bool tty_, quiet_;
   bool dirty_ = false;
-  double t0_ = 0.0, t_end_ = 0.0;
-  std::int64_t step0_ = 0, end_steps_ = -1;
+  Span run_;
   std::chrono::steady_clock::time_point start_, last_;
 };
 

@@ -222,11 +222,10 @@ TEST_F(E2E, OutputTimesAreHitExactlyUnderAdaptiveDt) {
   ASSERT_EQ(r.code, 0) << r.err;
   const auto files = outputs("out");
   ASSERT_GE(files.size(), 11u);
-  double scheduled = 0;
-  for (std::size_t k = 0; k + 1 < files.size(); ++k) {
-    EXPECT_EQ(read(files[k]).time, scheduled) << files[k];
-    scheduled += 0.1;
-  }
+  // The k-th output is at exactly k/10 (the double nearest k × 0.1, not 0.1 added k times,
+  // which drifts to 0.30000000000000004).
+  for (std::size_t k = 0; k + 1 < files.size(); ++k)
+    EXPECT_EQ(read(files[k]).time, static_cast<double>(k) / 10.0) << files[k];
   const auto s = read(files.back());
   EXPECT_EQ(s.time, 1.0);  // the end time, exactly
   // The user's dt grew by 1.21 every step, untouched by the clipping to output times.

@@ -99,12 +99,11 @@ Type Typer::builtin_vector(ast::Expr& e, ast::Call& c, const std::vector<Type>& 
   };
   switch (b->rule) {
     case BuiltinRule::dot:
-      if (!need(0, Shape::vector, "two vectors") || !need(1, Shape::vector, "two vectors")) break;
-      return Type::scalar();
-    case BuiltinRule::cross:
     case BuiltinRule::outer:
+      return product(c, a);
+    case BuiltinRule::cross:
       if (!need(0, Shape::vector, "two vectors") || !need(1, Shape::vector, "two vectors")) break;
-      return b->rule == BuiltinRule::outer ? Type::matrix(a[0].dim) : a[0];
+      return a[0];
     case BuiltinRule::perp:
     case BuiltinRule::normalize:
       if (!need(0, Shape::vector, "a vector")) break;
@@ -118,10 +117,40 @@ Type Typer::builtin_vector(ast::Expr& e, ast::Call& c, const std::vector<Type>& 
     case BuiltinRule::matrix_scalar:
       if (!need(0, Shape::matrix, "a matrix")) break;
       return Type::scalar();
+    case BuiltinRule::matrix_vector:
+      if (!need(0, Shape::matrix, "a matrix")) break;
+      return Type::vector(a[0].dim);
     default:
       return builtin_other(e, c, a);
   }
   return unknown(Locality::constant);
+}
+
+// dot(a, b): vector . vector is a scalar, matrix . vector (M v) and vector . matrix (v^T M) are
+// vectors, matrix . matrix is the matrix product. outer(a, b): vector x vector is a matrix; a
+// scalar with anything scales it (the tensor product with a scalar).
+Type Typer::product(ast::Call& c, const std::vector<Type>& a) {
+  const std::string& n = c.builtin;
+  const bool is_dot = n == "dot";
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Shape s = a[k].shape;
+    if (s == Shape::boolean || (is_dot && s == Shape::scalar))
+      return bad(*c.args[k], is_dot ? "dot() needs vectors or matrices, not " + a_shape(a[k])
+                                    : "outer() needs scalars or vectors, not " + a_shape(a[k]));
+  }
+  if (is_dot) {
+    if (a[0].shape == Shape::vector && a[1].shape == Shape::vector) return Type::scalar();
+    if (a[0].shape == Shape::matrix && a[1].shape == Shape::matrix) return a[0];
+    return Type::vector(a[0].dim);
+  }
+  if (a[0].shape == Shape::scalar) return a[1];
+  if (a[1].shape == Shape::scalar) return a[0];
+  for (std::size_t k = 0; k < 2; ++k)
+    if (a[k].shape == Shape::matrix)
+      return bad(*c.args[k],
+                 "outer() with a matrix would be a third-order tensor, which .ntl "
+                 "does not have");
+  return Type::matrix(a[0].dim);
 }
 
 Type Typer::builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a) {

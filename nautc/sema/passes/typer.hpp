@@ -32,6 +32,7 @@ class Typer {
   Type builtin_shape(ast::Expr& e, ast::Call& c, const std::vector<Type>& a);
   Type builtin_vector(ast::Expr& e, ast::Call& c, const std::vector<Type>& a);
   Type builtin_other(ast::Expr& e, ast::Call& c, const std::vector<Type>& a);
+  Type product(ast::Call& c, const std::vector<Type>& a);
   Type elem(ast::Expr& e, ast::Call& c, const std::vector<Type>& a);
   /// Whether `arg` denotes a kernel; rewrites a const / fn standing for one to the kernel name.
   bool canonical_kernel(ast::Expr& arg);

@@ -185,5 +185,53 @@ TEST(Commands, CheckOfAMissingFileIsExitOne) {
   EXPECT_THAT(err.str(), HasSubstr("cannot read '/no/such.ntl'"));
 }
 
+TEST(Build, EigenIsIncludedOnlyByCasesThatCallEigvals) {
+  const std::string plain = "// banner\n#include <cmath>\n#include \"nrt/case.hpp\"\nint x;\n";
+  EXPECT_EQ(with_optional_headers(plain), plain);
+  const std::string eig =
+      "// banner\n#include <cmath>\n#include \"nrt/case.hpp\"\n"
+      "V e = nrt::eigvals(A);\n";
+  EXPECT_EQ(with_optional_headers(eig),
+            "// banner\n#include <cmath>\n#include \"nrt/linalg.hpp\"  // eigvals(): Eigen\n"
+            "#include \"nrt/case.hpp\"\nV e = nrt::eigvals(A);\n");
+  const std::string has = with_optional_headers(eig);
+  EXPECT_EQ(with_optional_headers(has), has);  // never twice
+  // The Eigen include path is on every case's command line (it costs nothing unused).
+  const auto flags = compile_flags(Layout{}, BuildOptions{});
+  EXPECT_THAT(flags, Contains("/usr/include/eigen3"));
+}
+
+// A case compiled from another working directory still reads its relative files beside the
+// case file: the generated program's source_dir is the case's absolute directory, and a `use`d
+// module beside the case is found.
+TEST(Commands, RelativeFilesResolveBesideTheCaseFromAnyDirectory) {
+  const fs::path d = scratch("cwd");
+  fs::create_directories(d / "case");
+  fs::create_directories(d / "elsewhere");
+  std::ofstream(d / "case" / "pts.xyz") << "0.5 0.5\n";
+  std::ofstream(d / "case" / "helper.ntl") << "const two = 2\n";
+  std::ofstream(d / "case" / "c.ntl")
+      << "dimensions 2\nuse helper\ndomain {\n  cell = 0.5\n  min = [0, 0]\n  max = [1, 1]\n"
+         "  boundary = periodic\n}\nparticles p = file(\"pts.xyz\")\nfield m = two\n"
+         "step {\n  m = m * 1\n}\nrun for 1 steps\n";
+  const fs::path before = fs::current_path();
+  fs::current_path(d / "elsewhere");
+  CompileArgs a;
+  a.input = "../case/c.ntl";
+  a.emit_cpp = "gen.cpp";
+  std::ostringstream err;
+  const int rc = compile_command(a, err);
+  fs::current_path(before);
+  ASSERT_EQ(rc, 0) << err.str();
+  EXPECT_EQ(err.str(), "");
+  std::ifstream in(d / "elsewhere" / "gen.cpp");
+  std::stringstream src;
+  src << in.rdbuf();
+  const std::string abs = fs::weakly_canonical(d / "case").string();
+  ASSERT_EQ(abs.front(), '/');
+  EXPECT_THAT(src.str(), HasSubstr("ci.source_dir = \"" + abs + "\";"));
+  EXPECT_THAT(src.str(), HasSubstr("add_points(\"pts.xyz\""));
+}
+
 }  // namespace
 }  // namespace naut::driver

@@ -167,6 +167,41 @@ TEST(Usage, UnusedDeclarationsWarn) {
           "field 'd' is never used (never read or written)", "function 'g' is never called"}));
 }
 
+TEST(Usage, AFieldReadButNeverWrittenThatStartsAtZeroWarns) {
+  // p and q are read but stay 0; u starts non-zero (a per-particle constant), w per particle,
+  // s is written, o is only output (0 in the files, which is not a read).
+  auto a = analyze_text(
+      case_2d("field p = 0\nfield q : vector = [1 - 1, 0]\nfield u = 2\nfield w = rand(0, 1)\n"
+              "field s = 0\nfield o = 0\nstep {\n  s = p + dot(q, q) + u + w\n}\n"
+              "output every 1 fields s, o\n"));
+  ASSERT_TRUE(a->ok) << a->render();
+  const std::string tail =
+      "' is read but never written, so it is 0 on every particle all run long (give it an "
+      "equation or a non-zero initial value, or use a constant if 0 is meant)";
+  EXPECT_EQ(a->warnings(), (std::vector<std::string>{"field 'p" + tail, "field 'q" + tail}));
+}
+
+TEST(Usage, AZeroFieldPassedWholeToAPairDoesNotWarn) {
+  // om is a library input left at zero on purpose; z is also read in the case's own arithmetic.
+  const std::pair<std::string, std::string> lib{
+      "lib", "pair spin(om, R) : scalar within cell {\n  sum om[i] + om[j] + R\n}\n"};
+  auto a = analyze_text(case_2d("use lib\nfield om = 0\nfield z = 0\nfield s = 0\n"
+                                "step {\n  s = lib.spin(om, 0.1) + lib.spin(z * 2, 0.1)\n}\n"),
+                        {lib});
+  ASSERT_TRUE(a->ok) << a->render();
+  ASSERT_EQ(a->warnings().size(), 1u) << a->render();
+  EXPECT_EQ(a->warnings()[0].rfind("field 'z' is read but never written", 0), 0u);
+}
+
+TEST(Usage, AZeroFieldASnapshotMayLoadDoesNotWarn) {
+  auto a = analyze_text(
+      "dimensions 2\ndomain {\n  cell = 0.1\n  min = [0, 0]\n  max = [1, 1]\n"
+      "  boundary = periodic\n}\nparticles old = snapshot(\"s.vtk\")\nrun until t >= 1\n"
+      "field p = 0\nfield s = 0\nstep {\n  s = p\n}\n");
+  ASSERT_TRUE(a->ok) << a->render();
+  EXPECT_TRUE(a->warnings().empty()) << a->render();
+}
+
 TEST(Usage, ModuleSymbolsNeverWarn) {
   auto a = analyze_text(case_2d("use lib\nfield c = 1\nstep {\n  c = c\n}\n"),
                         {{"lib", "const unused = 1\nfn f(x) = x\n"}});

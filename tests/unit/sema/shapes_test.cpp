@@ -112,7 +112,7 @@ TEST(Shapes, OperatorErrors) {
       {"v == s", "'==' compares values of the same shape, not a vector and a scalar"},
       {"-(s > 1)", "cannot negate a boolean; use 'not'"},
       {"v * A", "cannot multiply a vector by a matrix; write transpose(A) * v"},
-      {"dot(v, s)", "dot() needs two vectors, not a scalar"},
+      {"dot(v, s)", "dot() needs vectors or matrices, not a scalar"},
       {"norm(A)", "norm() needs a vector, not a matrix"},
       {"det(v)", "det() needs a matrix, not a vector"},
       {"perp(v)", "perp() exists only in 2-D; in 3-D use cross(a, b)"},
