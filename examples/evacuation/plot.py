@@ -1,8 +1,11 @@
 #!/usr/bin/python3
 """Evacuation: snapshots of the building and the number of people inside against time.
 
-Usage: /usr/bin/python3 plot.py [OUT_DIR] [PNG]   (defaults: evacuation_out, evacuation.png)
-Prints the time at which the last person left the building (y < 0).
+Usage: /usr/bin/python3 plot.py [OUT_DIR] [PNG] [PRINTED_DIR]
+  (defaults: evacuation_out, evacuation.png, evacuation_printed_out)
+Prints the number of people inside every 5 s and the time at which the last person left the
+building (y <= 0). When PRINTED_DIR exists (a run of the paper's printed form,
+`./evacuation --set as_printed=1 --out evacuation_printed_out`), its count is drawn too.
 """
 import os
 import sys
@@ -18,24 +21,39 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 out_dir = sys.argv[1] if len(sys.argv) > 1 else "evacuation_out"
 png = sys.argv[2] if len(sys.argv) > 2 else "evacuation.png"
+printed_dir = sys.argv[3] if len(sys.argv) > 3 else "evacuation_printed_out"
+
+
+def people_inside(paths):
+    """(times, people inside), recomputed from the positions of every output."""
+    t, inside = [], []
+    for p in paths:
+        s = nautout.read(p)
+        people = s.gid == 1
+        t.append(s.time)
+        inside.append(int(np.sum(s.points[people, 1] > 0)))
+    return np.array(t), np.array(inside)
+
+
+def report(label, t, inside):
+    out_time = t[np.argmax(inside == 0)] if np.any(inside == 0) else None
+    print(f"{label}: {len(t)} outputs; people inside at t = 0: {inside[0]}")
+    print("  t [s]   " + " ".join(f"{x:4d}" for x in range(0, 65, 5)))
+    print("  inside  " + " ".join(f"{inside[int(np.argmin(np.abs(t - x)))]:4d}" for x in range(0, 65, 5)))
+    print("  complete evacuation at t =",
+          f"{out_time:.1f} s" if out_time is not None else "— (not complete)")
+
 
 paths = nautout.files(out_dir)
-t, inside = [], []
-for p in paths:
-    s = nautout.read(p)
-    people = s.gid == 1
-    t.append(s.time)
-    inside.append(int(np.sum(s.points[people, 1] > 0)))   # recomputed from positions
-t, inside = np.array(t), np.array(inside)
-out_time = t[np.argmax(inside == 0)] if np.any(inside == 0) else None
-print(f"{len(t)} outputs; people inside at t = 0: {inside[0]}")
-for x in (10, 20, 30, 40, 50, 60):
-    k = int(np.argmin(np.abs(t - x)))
-    print(f"  t = {t[k]:5.1f} s: {inside[k]:3d} inside")
-print("complete evacuation at t =", f"{out_time:.1f} s" if out_time is not None else "— (not complete)")
+t, inside = people_inside(paths)
+report("a = sfm(…)", t, inside)
+printed = None
+if os.path.isdir(printed_dir):
+    printed = people_inside(nautout.files(printed_dir))
+    report("as printed, v = sfm(…)", *printed)
 
 fig = plt.figure(figsize=(14, 8))
-shots = [0, 10, 20, 30]
+shots = [0, 6, 12, 18]
 for k, x in enumerate(shots):
     s = nautout.read(paths[int(np.argmin(np.abs(t - x)))])
     ax = fig.add_subplot(2, 3, k + 1 if k < 2 else k + 2)
@@ -47,7 +65,11 @@ for k, x in enumerate(shots):
     ax.set_aspect("equal")
     ax.set_title(f"t = {s.time:.0f} s")
 ax = fig.add_subplot(1, 3, 3)
-ax.step(t, inside, where="post")
+ax.step(t, inside, where="post", label="a = sfm(…) (this case)")
+if printed is not None:
+    ax.step(printed[0], printed[1], where="post", label="v = sfm(…) (as printed)")
+ax.axvline(40, color="k", ls=":", label="the paper: slightly over 40 s")
+ax.legend()
 ax.set_xlabel("t [s]")
 ax.set_ylabel("people inside")
 ax.grid(alpha=0.3)
