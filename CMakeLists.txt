@@ -15,6 +15,8 @@ option(NAUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer
 option(NAUT_BUILD_TESTS "Build the test suite" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+# MPI first: with NAUT_WITH_MPI it selects parallel HDF5 before anything else finds HDF5.
+include(NautMPI)
 include(NautDependencies)
 include(NautWarnings)
 

@@ -2,10 +2,11 @@
 # README command 2: install what is needed, build, and run the whole test suite with CTest.
 #   bash scripts/test.sh              release build (warnings as errors) + format check + all tests
 #   NAUT_ASAN=1 bash scripts/test.sh  also the suite once more under ASan + UBSan (CI does this)
+#   NAUT_MPI=1 bash scripts/test.sh   also the MPI layer (installs Open MPI and parallel HDF5; CI does this)
 #   NAUT_LABELS=unit bash scripts/test.sh   only tests with that CTest label (unit|golden|e2e|slow)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+NAUTICLE_WITH_MPI="${NAUT_MPI:-0}" bash scripts/install-deps.sh
 
 jobs=$(nproc)
 labels=(-LE slow)
@@ -24,4 +25,13 @@ if [[ "${NAUT_ASAN:-0}" == 1 ]]; then
   # by nautc itself and are checked under the release build.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --preset ci-asan -j "$jobs" -L "unit|golden"
+fi
+
+if [[ "${NAUT_MPI:-0}" == 1 ]]; then
+  # The MPI layer (runtime/mpi, tests/mpi) against Open MPI and parallel HDF5, in its own build
+  # tree: only its targets and the runtime they need are built; ranks 1, 2 and 4.
+  cmake --preset ci-mpi >/dev/null
+  cmake --build --preset ci-mpi -j "$jobs" --target \
+    test_mpi_unit test_mpi_case test_mpi_run mpi_fatal_probe mpi_hand_case mpi_hand_case_serial
+  ctest --preset ci-mpi -L mpi
 fi

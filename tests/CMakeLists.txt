@@ -12,8 +12,12 @@ function(naut_gtest name label)
                        DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(dir unit golden runtime e2e import schemes)
+# fuzz/ builds only with NAUT_FUZZ (clang), mpi/ only with NAUT_WITH_MPI; each folder decides.
+foreach(dir unit golden runtime e2e import schemes examples reliability fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
 endforeach()
+if(NAUT_WITH_MPI)
+  add_subdirectory(mpi)
+endif()
