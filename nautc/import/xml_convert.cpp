@@ -283,6 +283,11 @@ std::optional<int> Converter::constant_int(const OExpr& e, const std::string& wh
     error(e.range, what + " must be a whole number");
     return std::nullopt;
   }
+  // Outside int's range the cast is undefined behaviour (found by fuzz_xml).
+  if (!(x >= -2147483648.0 && x <= 2147483647.0)) {
+    error(e.range, what + " is out of range");
+    return std::nullopt;
+  }
   return static_cast<int>(x);
 }
 

@@ -1,0 +1,43 @@
+// libFuzzer target: the restart-file readers (nrt::io::read_snapshot) for legacy VTK (ASCII and
+// binary) and HDF5. The first byte picks the kind (even: .vtk, odd: .h5); the rest is the file.
+// With NAUT_FUZZ_NO_H5=1 every input is read as .vtk: libhdf5 1.10 itself crashes on some
+// corrupted files (tests/fuzz/known_crashes/), which would stop a long run of the VTK reader.
+// A snapshot that reads must be self-consistent (sizes match n and the dimension).
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <variant>
+
+#include "fuzz_common.hpp"
+#include "nrt/io.hpp"
+
+namespace {
+bool consistent(const nrt::io::Snapshot& s) {
+  if (s.dim < 1 || s.dim > 3) return false;
+  if (s.r.size() != s.n * static_cast<std::size_t>(s.dim)) return false;
+  if (s.id.size() != s.n || s.gid.size() != s.n) return false;
+  for (const auto& f : s.fields)
+    if (f.data.size() != s.n * static_cast<std::size_t>(f.dim_components)) return false;
+  return true;
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size == 0 || size > 512 * 1024) return -1;
+  static const std::string vtk = naut::fuzz::scratch_path(".vtk");
+  static const std::string h5 = naut::fuzz::scratch_path(".h5");
+  static const bool no_h5 = std::getenv("NAUT_FUZZ_NO_H5") != nullptr;
+  // read_snapshot also dispatches on the HDF5 signature, whatever the extension.
+  if (no_h5 && size >= 5 && std::memcmp(data + 1, "\x89HDF", 4) == 0) return -1;
+  const std::string& path = data[0] % 2 == 0 || no_h5 ? vtk : h5;
+  if (!naut::fuzz::write_bytes(path, data + 1, size - 1)) return 0;
+  auto got = nrt::io::read_snapshot(path);
+  if (auto* s = std::get_if<nrt::io::Snapshot>(&got)) {
+    if (!consistent(*s)) __builtin_trap();
+  } else if (std::get<nrt::io::Error>(got).message.empty()) {
+    __builtin_trap();
+  }
+  return 0;
+}
