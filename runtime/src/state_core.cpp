@@ -1,4 +1,5 @@
 // nrt::StateCore<D>: confinement, cell-list rebuilds and particle sets (D = 1, 2, 3).
+#include <unistd.h>
 #include <cmath>
 #include <cstring>
 #include <variant>
@@ -66,8 +67,43 @@ void StateCore<D>::rebuild() {
   }
 }
 
+namespace {
+
+/// The first of `count` points that lies outside the box on an axis that does not wrap
+/// (cut-off: [min, max); symmetric: [min, max]), or -1; `axis` is set to its axis.
+template <int D>
+int first_outside(const Domain<D>& dom, const double* xyz, int count, int& axis) {
+  for (int k = 0; k < count; ++k)
+    for (int a = 0; a < D; ++a) {
+      const double v = xyz[static_cast<std::size_t>(k) * D + a];
+      const bool wraps = dom.boundary[a] == Boundary::periodic;
+      const bool open_top = dom.boundary[a] == Boundary::cutoff;
+      if (!(v == v) ||
+          (!wraps && (v < dom.min[a] || v > dom.max[a] || (open_top && v == dom.max[a])))) {
+        axis = a;
+        return k;
+      }
+    }
+  return -1;
+}
+
+}  // namespace
+
 template <int D>
 Range StateCore<D>::append_positions(const double* xyz, int count, std::int32_t group) {
+  int axis = 0;
+  if (const int k = first_outside(info_.domain, xyz, count, axis); k >= 0) {
+    std::string at;
+    for (int a = 0; a < D; ++a)
+      at += fmt::format("{}{}", a ? ", " : "", xyz[static_cast<std::size_t>(k) * D + a]);
+    const char* names = "xyz";
+    setup_error(fmt::format(
+        "particle {} of the set with gid {} starts outside the domain: ({}) is not within "
+        "[{}, {}] in {}, which does not wrap (a {} boundary)",
+        k + 1, group, at, info_.domain.min[axis], info_.domain.max[axis], names[axis],
+        info_.domain.boundary[axis] == Boundary::cutoff ? "cutoff" : "symmetric"));
+    return Range{n, n, {}};
+  }
   resize_arrays(n);
   Range rg;
   rg.begin = n;
@@ -99,6 +135,25 @@ Range StateCore<D>::add_lattice(const Vec<D>& origin, const Vec<D>& size, const 
   }
   if (total > 2000000000LL) {
     setup_error("a lattice particle set has more than 2e9 particles");
+    return Range{n, n, {}};
+  }
+  for (int a = 0; a < D; ++a)
+    if (!(size[a] >= 0.0) || !(spacing[a] > 0.0)) {
+      setup_error(
+          fmt::format("a lattice (gid {}) has size {} and spacing {} in {}: the size must "
+                      "be >= 0 and the spacing > 0",
+                      group, size[a], spacing[a], "xyz"[a]));
+      return Range{n, n, {}};
+    }
+  // Positions alone take D doubles a particle; every field and the cell list take more. Refuse
+  // a set whose positions would not fit in half the machine's memory (rather than bad_alloc).
+  const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
+  const double memory = pages * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  if (memory > 0 && static_cast<double>(total) * D * 8.0 * 4.0 > memory) {
+    setup_error(
+        fmt::format("a lattice (gid {}) of {} particles does not fit in this machine's "
+                    "{:.1f} GiB of memory",
+                    group, total, memory / (1024.0 * 1024.0 * 1024.0)));
     return Range{n, n, {}};
   }
   std::vector<double> xyz(static_cast<std::size_t>(total) * D);

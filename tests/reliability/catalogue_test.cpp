@@ -341,13 +341,20 @@ TEST_F(Executable, BadArgumentsAreRejectedNamingTheOption) {
       {{"out in /proc", "", "/proc/naut", "cannot create output directory"},
        {"--out", "/proc/naut"}},
       {{"restart without value", "", "", "--restart needs a value"}, {"--restart"}},
+      {{"lattice too large", "", "", "a lattice (gid 0) of 2000000000 particles does not fit"},
+       {"--set", "nx=1e9"}},
+      {{"negative lattice size", "", "", "has size -1 and spacing 1 in x"}, {"--set", "nx=-1"}},
+      {{"particles outside the domain", "", "",
+        "particle 1 of the set with gid 0 starts outside the domain: (-2.5, 0.5) is not within "
+        "[0, 4] in x"},
+       {"--set", "x0=-3"}},
   };
   for (auto [row, args] : rows) {
     row.where = row.where.empty() ? "probe: error:" : row.where;
     args.insert(args.begin(), "--quiet");
     expect_row(row, args);
   }
-  EXPECT_EQ(rows.size(), 22u);
+  EXPECT_EQ(rows.size(), 25u);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "sema/passes/usage.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <sstream>
 #include <type_traits>
 #include <variant>
 #include <vector>
@@ -116,10 +118,32 @@ void check_symbols(Context& ctx) {
   }
 }
 
+/// A case's own `var dt` that folds to a value <= 0 (or not finite) and that no equation
+/// writes can never advance: an error at its declaration rather than a failed run.
+void check_dt(Context& ctx) {
+  for (std::size_t k = 0; k < ctx.program.symbols.size(); ++k) {
+    const ast::Symbol& s = ctx.program.symbols[k];
+    if (ctx.info[k].module != 0 || s.name != "dt" || s.implicit || s.kind != ast::SymbolKind::var ||
+        s.written || !s.init)
+      continue;
+    if (!s.init->type.known() || s.init->type.locality != Locality::constant ||
+        s.init->type.shape != Shape::scalar)
+      continue;
+    const auto v = evaluate(ctx, *s.init);
+    if (!v || (std::isfinite(v->v[0]) && v->v[0] > 0.0)) continue;
+    std::ostringstream value;
+    value << v->v[0];
+    ctx.error(s.init->range, "dt is " + value.str() +
+                                 " and no equation changes it: time could not advance (give dt "
+                                 "a positive value)");
+  }
+}
+
 }  // namespace
 
 void check_usage(Context& ctx) {
   check_symbols(ctx);
+  check_dt(ctx);
   for (std::size_t k = 0; k < ctx.program.functions.size(); ++k)
     if (ctx.function_module[k] == 0 && !ctx.function_used[k])
       ctx.warning(ctx.program.functions[k]->name.range,
