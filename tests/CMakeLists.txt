@@ -13,7 +13,14 @@ function(naut_gtest name label)
 endfunction()
 
 # fuzz/ builds only with NAUT_FUZZ (clang), mpi/ only with NAUT_WITH_MPI; each folder decides.
+# NAUT_E2E_TESTS=OFF leaves out the folders that only hold cases compiled by nautc (the
+# sanitizer pass runs the unit and golden tests only, so it need not build them).
+option(NAUT_E2E_TESTS "Build the end-to-end test folders (e2e, schemes, examples, reliability)" ON)
+set(naut_e2e_only e2e schemes examples reliability)
 foreach(dir unit golden runtime e2e import schemes examples reliability fuzz)
+  if(NOT NAUT_E2E_TESTS AND dir IN_LIST naut_e2e_only)
+    continue()
+  endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
