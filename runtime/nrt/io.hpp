@@ -107,6 +107,10 @@ std::string step_name(std::int64_t output_index, std::string_view extension = {}
 /// mkdir -p; Error "cannot create output directory 'x': Permission denied" on failure.
 std::optional<Error> ensure_directory(const std::string& dir);
 
+/// Removes the `NAME.tmp.PID` files in `dir` left by a process that no longer runs (a run
+/// killed while writing); files of a live process are kept. Returns how many were removed.
+int remove_stale_temporaries(const std::string& dir);
+
 /// Writes `bytes` to `path` atomically (PATH.tmp.<pid>, fsync, rename, fsync of the directory).
 std::optional<Error> write_file_atomic(const std::string& path, std::string_view bytes);
 

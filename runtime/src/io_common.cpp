@@ -1,5 +1,7 @@
 // Shared pieces of nrt::io: atomic files, directories, names, number formatting, snapshot helpers.
+#include <dirent.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <cstdlib>
@@ -327,6 +329,25 @@ std::optional<Error> ensure_directory(const std::string& dir) {
     return Error{
         fmt::format("cannot create output directory '{}': {}", dir, detail::errno_text(ENOTDIR))};
   return std::nullopt;
+}
+
+int remove_stale_temporaries(const std::string& dir) {
+  DIR* d = ::opendir(dir.c_str());
+  if (d == nullptr) return 0;
+  int removed = 0;
+  while (const dirent* e = ::readdir(d)) {
+    const std::string_view name(e->d_name);
+    const std::size_t at = name.rfind(".tmp.");
+    if (at == std::string_view::npos || at == 0) continue;
+    const std::string_view digits = name.substr(at + 5);
+    long pid = 0;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), pid);
+    if (ec != std::errc{} || end != digits.data() + digits.size() || pid <= 0) continue;
+    if (pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;
+    if (::unlink((dir + "/" + std::string(name)).c_str()) == 0) ++removed;
+  }
+  ::closedir(d);
+  return removed;
 }
 
 std::optional<Error> write_file_atomic(const std::string& path, std::string_view bytes) {

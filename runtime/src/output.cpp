@@ -51,6 +51,7 @@ std::optional<io::Error> Output::open(Format format, const std::string& dir,
   name_ = name;
   if (format == Format::none) return std::nullopt;
   if (auto e = io::ensure_directory(dir)) return e;
+  io::remove_stale_temporaries(dir);  // a killed run's half-written files
   if (format == Format::hdf5) return h5_.open(dir + "/" + name + ".h5", restart);
   if (restart) load_pvd(first_index);
   return std::nullopt;

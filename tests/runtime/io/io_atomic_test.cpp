@@ -1,5 +1,8 @@
 // Failing writes return an Error, leave no file (and no temporary) behind and keep earlier files.
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <fstream>
 
 #include <fmt/format.h>
 
@@ -148,6 +151,25 @@ TEST(Directories, CreatesNestedAndReportsBlockers) {
               "cannot create output directory '" + dir.file("a/new") + "': Permission denied");
     std::filesystem::permissions(dir.file("a"), std::filesystem::perms::owner_all);
   }
+}
+
+// A killed run can leave NAME.tmp.PID behind; the next run removes it unless PID still runs.
+TEST(Atomic, StaleTemporariesOfDeadProcessesAreRemoved) {
+  TempDir dir;
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);  // now a pid no process has
+  const std::string dead = fmt::format("step_000003.vtk.tmp.{}", child);
+  const std::string live = fmt::format("step_000004.vtk.tmp.{}", ::getppid());
+  for (const std::string& name : {dead, live, std::string("notes.tmp.x"), std::string("a.vtk")})
+    std::ofstream(dir.file(name)) << "partial";
+  EXPECT_EQ(remove_stale_temporaries(dir.path()), 1);
+  const auto names = listing(dir.path());
+  EXPECT_EQ(std::count(names.begin(), names.end(), dead), 0);
+  EXPECT_EQ(std::count(names.begin(), names.end(), live), 1);
+  EXPECT_EQ(names.size(), 3u);
+  EXPECT_EQ(remove_stale_temporaries(dir.file("missing")), 0);
 }
 
 }  // namespace
