@@ -94,7 +94,14 @@ TEST(Robust, TenMegabytes) {
   double used = cpu_seconds() - t0;
   EXPECT_EQ(p->errors(), "");
   EXPECT_EQ(p->module.items.size(), static_cast<std::size_t>(lines) + 1);
-  EXPECT_LT(used, 30.0) << "CPU seconds to parse 10 MB";
+  // A guard against quadratic behaviour, not a benchmark: 3.5 s in a release build here; the
+  // sanitizer build is about 10 times slower (36 s measured in CI).
+#if defined(__SANITIZE_ADDRESS__)
+  const double limit = 150.0;
+#else
+  const double limit = 30.0;
+#endif
+  EXPECT_LT(used, limit) << "CPU seconds to parse 10 MB";
 }
 
 std::string repeat(const std::string& s, int n) {
