@@ -40,6 +40,14 @@ class CaseHooks {
   virtual double output_interval() = 0;
 };
 
+/// The GOMP_SPINCOUNT every case executable runs with unless the user set OMP_WAIT_POLICY or
+/// GOMP_SPINCOUNT (runtime/src/omp_env.cpp says why).
+extern const char* const default_spin_count;
+/// First thing in main: when neither variable is set (and not under valgrind), sets
+/// GOMP_SPINCOUNT=default_spin_count and executes /proc/self/exe again with the same argv
+/// (libgomp reads it before main); returns only when it did nothing or the exec failed.
+void choose_spin_count(char** argv);
+
 /// Runs the case: returns the process exit code.
 int drive(int argc, char** argv, StateBase& state, CaseHooks& hooks);
 

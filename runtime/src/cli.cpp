@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "nrt/driver.hpp"
+
 namespace nrt::cli {
 namespace {
 
@@ -135,14 +137,16 @@ std::string usage(const std::string& program, const std::vector<StateBase::Param
       "       [--help]\n"
       "  --out DIR          output directory (default: CASE_out, CASE = the case's name)\n"
       "  --format F         output format (default: the case's)\n"
-      "  --threads N        OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
+      "  --threads N        OpenMP threads (default: OMP_NUM_THREADS or all cores); waiting\n"
+      "                     threads spin GOMP_SPINCOUNT={} times, then sleep (unless\n"
+      "                     OMP_WAIT_POLICY or GOMP_SPINCOUNT is set)\n"
       "  --seed S           random seed (default: the case's)\n"
       "  --end-time T       stop at simulated time T instead of the case's end\n"
       "  --max-steps N      stop after N steps of this run\n"
       "  --set NAME=VALUE   override a param (repeatable)\n"
       "  --restart FILE     continue from an output of this case (.vtk, or .h5[:step_NNNNNN])\n"
       "  --quiet            no progress on stderr\n",
-      program);
+      program, default_spin_count);
   if (params.empty()) {
     u += "params: none\n";
   } else {

@@ -368,6 +368,7 @@ std::string program_name(int argc, char** argv) {
 }  // namespace
 
 int drive(int argc, char** argv, StateBase& state, CaseHooks& hooks) {
+  choose_spin_count(argv);
   Driver d(state, hooks, program_name(argc, argv));
   return d.main(argc, argv);
 }

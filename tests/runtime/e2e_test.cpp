@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "nrt/domain.hpp"
+#include "nrt/driver.hpp"
 #include "nrt/io.hpp"
 
 namespace {
@@ -410,6 +411,30 @@ TEST(E2E, UnwritableOutputAndBadFlagsExitOne) {
   EXPECT_EQ(r.code, 0);
   EXPECT_FALSE(fs::exists(d / "none"));
   EXPECT_NE(r.out.find("0.01 s simulated"), std::string::npos) << r.out;
+}
+
+// libgomp reads its environment before main: the executable's .preinit_array entry sets a short
+// spin (runtime/src/omp_env.cpp) unless the user chose a wait policy or a spin count.
+TEST(E2E, ShortOpenMpSpinUnlessTheUserChoseOne) {
+  const fs::path d = workdir("spin");
+  const auto show = [&](const std::string& env) {
+    const std::string cmd = "env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose " +
+                            env + " '" + hand_case + "' --help > '" + (d / "env.txt").string() +
+                            "' 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return slurp(d / "env.txt");
+  };
+  std::string out = show("");
+  EXPECT_NE(out.find(std::string("GOMP_SPINCOUNT = '") + nrt::default_spin_count + "'"),
+            std::string::npos)
+      << out;
+  out = show("OMP_WAIT_POLICY=active");
+  EXPECT_NE(out.find("OMP_WAIT_POLICY = 'ACTIVE'"), std::string::npos) << out;
+  EXPECT_EQ(out.find(std::string("GOMP_SPINCOUNT = '") + nrt::default_spin_count + "'"),
+            std::string::npos)
+      << out;
+  out = show("GOMP_SPINCOUNT=12345");
+  EXPECT_NE(out.find("GOMP_SPINCOUNT = '12345'"), std::string::npos) << out;
 }
 
 }  // namespace
