@@ -57,7 +57,7 @@ fnStmt         : FN ID '(' idList? ')' '=' expr ;
 idList         : ID (',' ID)* ;
 
 pairStmt
-  : PAIR name=ID '(' idList? ')' ':' shape=ID WITHIN (ALL | within=expr) (INCLUDING SELF)?
+  : PAIR name=ID '(' idList? ')' (':' shape=ID)? WITHIN (ALL | within=expr) (INCLUDING SELF)?
     '{' (sep | pairItem)* '}' (PLUS plus=expr)?
   ;
 pairItem

@@ -435,7 +435,9 @@ class ModulePrinter {
     begin(head, head, "");
     out += "pair " + p.name.name + "(";
     idents(p.params);
-    out += std::string(") : ") + shape_word(p.result) + " within ";
+    out += ")";
+    if (p.result != Shape::unknown) out += std::string(" : ") + shape_word(p.result);
+    out += " within ";
     if (p.within_kind == WithinKind::cell) out += "cell";
     if (p.within_kind == WithinKind::all) out += "all";
     if (p.within_kind == WithinKind::expr) expr(p.within);

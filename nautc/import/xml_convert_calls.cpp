@@ -333,11 +333,6 @@ std::optional<Converted> Converter::interaction(const OExpr& e, const FnInfo& f)
   if (!f.note.empty()) ctx_.note_once(std::string(f.note), e.range.line, std::string(f.note));
   std::string_view target = f.target;
   if (ctx_.dim == 2 && !f.target_2d.empty()) target = f.target_2d;
-  OShape a = f.shape_arg < static_cast<int>(shapes.size()) ? shapes[f.shape_arg] : OShape::unknown;
-  bool other =
-      (f.result == ResultRule::divergence && a == OShape::matrix) ||
-      ((f.result == ResultRule::gradient || f.result == ResultRule::square) && a == OShape::vector);
-  if (other && !f.variant.empty()) target = f.variant;
   return value(
       make_call(module + "." + std::string(target), e.name_range, std::move(args), e.range),
       interaction_shape(f, shapes, ctx_.dim));

@@ -47,9 +47,6 @@ struct FnInfo {
   int shape_arg = 0;
   std::string_view note{};       ///< none: why; others: what the report says about its use (if any)
   std::string_view target_2d{};  ///< interactions: the pair for a 2-D case, when it differs
-  /// interactions: the pair for the other argument shape (gradient: a vector A; divergence: a
-  /// matrix A; square: a vector A), when lib/ splits the operator by shape.
-  std::string_view variant{};
   int only_dim = 0;  ///< interactions: lib/ implements it for this dimension only (0: any)
 };
 

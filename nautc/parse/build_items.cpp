@@ -192,8 +192,12 @@ ast::PairDecl Builder::pair(P::PairStmtContext* c) {
   ast::PairDecl out;
   out.name = ident(c->name);
   out.params = idents(c->idList());
-  out.result = shape(c->shape).value_or(Shape::scalar);
-  out.result_range = range(c->shape);
+  if (c->shape) {  // else: the summand's shape at each call (sema)
+    out.result = shape(c->shape).value_or(Shape::scalar);
+    out.result_range = range(c->shape);
+  } else {
+    out.result = Shape::unknown;
+  }
   if (c->ALL()) {
     out.within_kind = ast::WithinKind::all;
   } else {

@@ -207,11 +207,6 @@ std::string ErrorStrategy::message(antlr4::Parser* p, const antlr4::RecognitionE
   auto* ctx = dynamic_cast<antlr4::ParserRuleContext*>(e.getCtx());
   if (ctx && ctx->getRuleIndex() == P::RuleStatement && ctx->getStart() == e.getOffendingToken())
     return "unexpected " + shown + " at the start of a statement";
-  if (ctx && ctx->getRuleIndex() == P::RulePairStmt && has(expected, L::COLON) &&
-      expected.size() == 1) {
-    if (!at.same_line()) at.range = at.after;
-    return "expected ': scalar', ': vector' or ': matrix' (the pair's result) after " + prev;
-  }
   std::string list = expected_list(p, expected);
   if (!list.empty()) {
     if (!at.same_line()) at.range = at.after;

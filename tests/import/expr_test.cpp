@@ -124,9 +124,9 @@ TEST(ImportExpr, InteractionsMapToLibraryModules) {
   EXPECT_EQ(equation("sph_L0(s,1,1,Wp32220,0.1)"), "sph.L0(s, 1, 1, Wp32220, 0.1)");
   EXPECT_EQ(equation("SPH_l0(s,1,1,Wp32220,0.1)"), "sph.L0(s, 1, 1, Wp32220, 0.1)");
   EXPECT_EQ(equation("sph_G00(s,1,1,Wp22220,0.1)", "u"), "sph.G00(s, 1, 1, Wp22220, 0.1)");
-  EXPECT_EQ(equation("sph_G00(u,1,1,Wp22220,0.1)", "M"), "sph.G00v(u, 1, 1, Wp22220, 0.1)");
+  EXPECT_EQ(equation("sph_G00(u,1,1,Wp22220,0.1)", "M"), "sph.G00(u, 1, 1, Wp22220, 0.1)");
   EXPECT_EQ(equation("sph_D11(u,1,1,Wp22220,0.1)"), "sph.D11(u, 1, 1, Wp22220, 0.1)");
-  EXPECT_EQ(equation("sph_D(M,1,1,Wp22220,0.1)", "u"), "sph.Dm(M, 1, 1, Wp22220, 0.1)");
+  EXPECT_EQ(equation("sph_D(M,1,1,Wp22220,0.1)", "u"), "sph.D(M, 1, 1, Wp22220, 0.1)");
   EXPECT_EQ(equation("sph_L1(s,s,1,1,Wp52220,0.1)"), "sph.L1(s, s, 1, 1, Wp52220, 0.1)");
   EXPECT_EQ(equation("sph_S(s,1,1,4,0.1)"), "sph.S(s, 1, 1, Wp32220, 0.1)");  // index → name
   EXPECT_EQ(equation("neighbors(0.1)"), "sph.neighbors(0.1)");

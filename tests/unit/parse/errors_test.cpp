@@ -144,12 +144,15 @@ TEST(SyntaxErrors, ExpectedKeywords) {
             "              ^\n");
 }
 
-TEST(SyntaxErrors, PairNeedsResultShape) {
-  EXPECT_EQ(errors_of("pair p(a) within cell {\n  sum a[j]\n}\n"),
-            "e.ntl:1:11: error: expected ': scalar', ': vector' or ': matrix' (the pair's result) "
-            "after ')'\n"
-            "  pair p(a) within cell {\n"
-            "            ^~~~~~\n");
+TEST(SyntaxErrors, PairNeedsWithin) {
+  EXPECT_EQ(errors_of("pair p(a) cell {\n  sum a[j]\n}\n"),
+            "e.ntl:1:11: error: expected 'within' after ')'\n"
+            "  pair p(a) cell {\n"
+            "            ^~~~\n");
+  EXPECT_EQ(errors_of("pair p(a) : within cell {\n  sum a[j]\n}\n"),
+            "e.ntl:1:13: error: expected a name after ':'\n"
+            "  pair p(a) : within cell {\n"
+            "              ^~~~~~\n");
 }
 
 TEST(SyntaxErrors, Subscripts) {

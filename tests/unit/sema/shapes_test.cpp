@@ -154,4 +154,20 @@ TEST(Shapes, IntegratorsNeedMatchingShapes) {
   EXPECT_EQ(a->errors()[0], "euler() needs values of the same shape, not a vector and a scalar");
 }
 
+TEST(Shapes, APairWithoutADeclaredShapeTakesItsSummandsAtEachCall) {
+  const std::string pair = "pair grad(A) within cell {\n  sum outer(A[j] - A[i], n_ij)\n}\n";
+  auto a = typed(kDecls + pair, "v", "grad(s)");
+  ASSERT_TRUE(a->ok) << a->render();
+  EXPECT_EQ(a->rhs(0).type, Type::vector(3, Locality::per_particle));
+  a = typed(kDecls + pair, "A", "grad(v)");
+  ASSERT_TRUE(a->ok) << a->render();
+  EXPECT_EQ(a->rhs(0).type, Type::matrix(3, Locality::per_particle));
+  a = typed(kDecls + pair, "s", "grad(s)");
+  ASSERT_EQ(a->errors().size(), 1u) << a->render();
+  EXPECT_EQ(a->errors()[0], "cannot assign a vector to field 's', which is a scalar");
+  a = typed(kDecls + pair, "s", "grad(A)");  // the summand itself is wrong: one error, there
+  ASSERT_EQ(a->errors().size(), 1u) << a->render();
+  EXPECT_NE(a->errors()[0].find("third-order tensor"), std::string::npos) << a->render();
+}
+
 }  // namespace naut::test
