@@ -3,7 +3,7 @@
 Called by bench/run.sh (which builds nautc and installs the peers); run with /usr/bin/python3.
   bench.py --nautc PATH [--quick] [--cases a,b,...] [--runs N] [--work DIR] [--out FILE.md]
            [--no-peers] [--list]
---cases takes case names, group names (dem, sph, gravity, paper, sweep, build) or fnmatch patterns.
+--cases takes case names, group names (dem, sph, gravity, paper, sweep, hand, build) or fnmatch patterns.
 Each comparison block (our case and its peer) is run round-robin, so a peer and our code are always
 timed in the same invocation, interleaved; ratios are peer median / our median (> 1: we are faster).
 """
@@ -31,9 +31,9 @@ PAPER = ["particle_damper", "cahn_hilliard_sphere", "evacuation"]
 class Case:
     """One row of the table: what to build, how to run it, which row is its peer."""
 
-    def __init__(self, name, group, kind, threads, steps, peer=None, **spec):
+    def __init__(self, name, group, kind, threads, steps, peer=None, hand=None, **spec):
         self.name, self.group, self.kind = name, group, kind
-        self.threads, self.steps, self.peer = threads, steps, peer
+        self.threads, self.steps, self.peer, self.hand = threads, steps, peer, hand
         self.spec = spec
         self.runs = []
         self.error = None
@@ -93,6 +93,36 @@ def paper_block(name, steps, threads):
             for t in threads]
 
 
+# The hand-written baselines (bench/hand/<scheme>.cpp): per scheme, our case's variant, the steps
+# timed (full run, --quick), the steps of the state check and its tolerance (the largest
+# |ours - hand| of any checked column over that column's largest |value|, after CHECK steps).
+HAND = {
+    "sph": (sph_variant(0.03, "3k"), "3k", 300, 20, 20, 1e-9),
+    "dem": (dem_variant("10k"), "10k", 2000, 50, 200, 1e-8),
+    "gravity": (grav_variant("4k"), "4k", 10, 2, 5, 1e-12),
+    "md": (dict(template=os.path.join(EX, "lj_fluid", "lj_fluid.ntl"), variant="lj_fluid", consts=None),
+           "864", 1000, 50, 20, 1e-9),
+    "dvm": (dict(template=os.path.join(EX, "vortex_pair", "vortex_pair.ntl"), variant="vortex_pair",
+                 consts=None), "1152", 20, 2, 15, 1e-10),
+    "sfm": (dict(template=os.path.join(EX, "evacuation", "evacuation.ntl"), variant="evacuation",
+                 consts=None), "1165", 2000, 50, 50, 1e-10),
+}
+
+
+def hand_blocks(quick, threads=(1,)):
+    """Per scheme: our generated case and the hand-written loop on the same start, round-robin."""
+    blocks = []
+    for scheme, (variant, size, steps, quick_steps, check, tol) in HAND.items():
+        block = []
+        for t in threads:
+            ours, hand = "ours_%s_%s_t%d" % (scheme, size, t), "hand_%s_%s_t%d" % (scheme, size, t)
+            n = quick_steps if quick else steps
+            block.append(Case(ours, "hand", "ntl", t, n, hand=hand, **variant))
+            block.append(Case(hand, "hand", "hand", t, n, scheme=scheme, check=check, tol=tol, **variant))
+        blocks.append(block)
+    return blocks
+
+
 def sweep_blocks(sizes, steps, threads):
     blocks = []
     for size in sizes:
@@ -108,11 +138,12 @@ def plan(quick, peers):
     if quick:
         return [dem_block("1k", 50, (1, 2), peers), sph_block(0.03, "3k", 50, (1, 2), False),
                 grav_block("1k", 10, (1,))] + [paper_block(p, 50, (1,)) for p in PAPER] + \
-            sweep_blocks(["1k", "10k"], 20, (1, 2))
+            sweep_blocks(["1k", "10k"], 20, (1, 2)) + hand_blocks(True)
     return [dem_block("10k", 2000, (1, 2), peers), dem_block("100k", 2000, (1, 2), peers),
             sph_block(0.03, "3k", 1000, (1, 2), peers), sph_block(0.01, "24k", 300, (1, 2), peers),
             grav_block("1k", 100, (1, 2)), grav_block("4k", 20, (1,)), grav_block("16k", 3, (1,))] + \
-        [paper_block(p, 2000, (1, 2)) for p in PAPER] + sweep_blocks(["1k", "10k", "100k", "1M"], 20, (1, 2))
+        [paper_block(p, 2000, (1, 2)) for p in PAPER] + sweep_blocks(["1k", "10k", "100k", "1M"], 20, (1, 2)) + \
+        hand_blocks(False)
 
 
 def selected(case, patterns):
@@ -128,7 +159,7 @@ def build_all(cases, nautc, work, log):
     """Builds every distinct variant once; returns {variant: exe}."""
     exes = {}
     for c in cases:
-        if c.kind != "ntl" or c.spec["variant"] in exes:
+        if c.kind not in ("ntl", "hand") or c.spec["variant"] in exes:
             continue
         v = c.spec["variant"]
         d = os.path.join(work, v)
@@ -172,6 +203,38 @@ def build_time_bench(nautc, work, runs, log):
     return rows
 
 
+def prepare_hand(cases, exes, work, log):
+    """Per hand-written row: builds bench/hand/SCHEME.cpp, writes the start (our executable,
+    --max-steps 0, VTK), runs both CHECK steps from it and compares the states; a mismatch
+    beyond the tolerance marks the row failed (its timing would mean nothing)."""
+    for c in cases:
+        if c.kind != "hand" or c.error:
+            continue
+        v, scheme = c.spec["variant"], c.spec["scheme"]
+        d = os.path.join(work, "hand", v)
+        os.makedirs(d, exist_ok=True)
+        try:
+            if exes.get(v) is None:
+                raise bl.Failure("our %s did not build" % v)
+            key = "__hand_" + scheme
+            if key not in exes:
+                exes[key] = bl.build_hand(scheme, os.path.join(work, "hand"))
+            c.spec["init"] = bl.write_state(exes[v], d, 0, "start", "start")
+            ours = bl.write_state(exes[v], d, c.spec["check"], "ours_check", "ours_check")
+            dump = os.path.join(d, "hand_check.csv")
+            bl.run_hand(exes[key], c.spec["init"], d, c.spec["check"], 1, "hand_check", dump)
+            err, col, n = bl.compare_states(bl.read_vtk_columns(ours), bl.read_csv_columns(dump))
+            c.check_note = "matches ours after %d steps: max rel. diff %.1e (%s; tol %.0e; %d particles)" % (
+                c.spec["check"], err, col, c.spec["tol"], n)
+            log("%s: %s" % (c.name, c.check_note))
+            if not err <= c.spec["tol"]:
+                raise bl.Failure("state after %d steps differs from ours: %.2e in %s > tol %.0e (%s)" % (
+                    c.spec["check"], err, col, c.spec["tol"], d))
+        except bl.Failure as e:
+            c.error = str(e).splitlines()[0]
+            log("FAILED %s: %s" % (c.name, e))
+
+
 # ---------------------------------------------------------------- running
 
 def run_case(c, exes, work, k):
@@ -198,6 +261,8 @@ def run_case(c, exes, work, k):
         return bl.run_pysph(d, c.spec["dx"], c.steps, c.threads, tag)
     if c.kind == "gravref":
         return bl.run_gravity_ref(exes["__gravity_ref"], d, c.spec["dims"], c.steps, c.threads, tag)
+    if c.kind == "hand":
+        return bl.run_hand(exes["__hand_" + c.spec["scheme"]], c.spec["init"], d, c.steps, c.threads, tag)
     raise AssertionError(c.kind)
 
 
@@ -237,6 +302,8 @@ def notes(c, by_name, stats):
         out.append("OpenMP, %d threads" % c.threads)
     if c.kind == "gravref":
         out.append("hand-written C loop (peers/gravity_ref.c)")
+    if c.kind == "hand":
+        out.append("bench/hand/%s.cpp; %s" % (c.spec["scheme"], getattr(c, "check_note", "not checked")))
     if c.error:
         out.append("FAILED: " + c.error)
     return "; ".join(out)
@@ -248,25 +315,30 @@ def table_rows(cases):
     rows = []
     for c in cases:
         s = stats.get(c.name)
-        ratio = cpu_ratio = "—"
+        ratio = cpu_ratio = hand = cpu_hand = "—"
         if c.peer and s and c.peer in stats:
             ratio = "%.2f" % (stats[c.peer]["median"] / s["median"])
             cpu_ratio = "%.2f" % (stats[c.peer]["cpu"] / s["cpu"])
         elif c.peer and c.peer not in stats:
             ratio = "no peer run"
+        if c.hand and s and c.hand in stats:
+            hand = "%.2f" % (s["median"] / stats[c.hand]["median"])
+            cpu_hand = "%.2f" % (s["cpu"] / stats[c.hand]["cpu"])
+        elif c.hand:
+            hand = "no hand run"
         if s:
             rows.append([c.name, str(s["particles"]), str(s["steps"]), str(c.threads), bl.fmt_ns(s["median"]),
                          bl.fmt_ns(s["best"]), bl.fmt_ns(s["cpu"]), "%.1f" % (s["rss"] / 2**20),
                          "%.0f" % (s["rss"] / max(s["particles"], 1)), "%d" % len(c.runs), ratio, cpu_ratio,
-                         notes(c, by_name, stats)])
+                         hand, cpu_hand, notes(c, by_name, stats)])
         else:
             rows.append([c.name, "—", str(c.steps), str(c.threads)] + ["—"] * 6 +
-                        [ratio, cpu_ratio, notes(c, by_name, stats)])
+                        [ratio, cpu_ratio, hand, cpu_hand, notes(c, by_name, stats)])
     return rows
 
 
 HEAD = ["case", "particles", "steps", "threads", "ns/p-step median", "best", "CPU ns/p-step", "peak MiB",
-        "B/particle", "runs", "peer/ours", "CPU peer/ours", "notes"]
+        "B/particle", "runs", "peer/ours", "CPU peer/ours", "ours/hand", "CPU ours/hand", "notes"]
 
 
 def markdown(head, rows):
@@ -345,6 +417,8 @@ def main():
     blocks = plan(a.quick, not a.no_peers)
     chosen = {c.name for b in blocks for c in b if selected(c, patterns)}
     chosen |= {c.peer for b in blocks for c in b if c.name in chosen and c.peer}  # a ratio needs its peer
+    chosen |= {c.hand for b in blocks for c in b if c.name in chosen and c.hand}
+    chosen |= {c.name for b in blocks for c in b if c.hand in chosen}  # and a hand-written row its ours
     keep = lambda c: c.name in chosen and not (c.kind == "liggghts" and not have_liggghts) and \
         not (c.kind == "pysph" and not have_pysph)
     if not a.no_peers and not have_liggghts:
@@ -380,6 +454,7 @@ def main():
             for c in cases:
                 if c.kind == "gravref":
                     c.error = "gravity_ref did not build"
+    prepare_hand(cases, exes, work, log)
     run_blocks(blocks, exes, work, runs, log)
     build = build_time_bench(a.nautc, work, runs, log) if want_build else []
 

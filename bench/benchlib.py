@@ -264,3 +264,102 @@ def fmt_ns(x):
 
 def fresh_cache():
     return tempfile.mkdtemp(prefix="nautc-cache-")
+
+
+# ---------------------------------------------------------------- the hand-written baselines (bench/hand)
+
+HAND_LOOP = re.compile(r"loop (\S+) s for (\d+) steps with (\d+) particles")
+HAND_FLAGS = ["-std=c++20", "-O3", "-march=native", "-fopenmp", "-fno-math-errno"]  # nautc/driver/build.cpp
+
+
+def build_hand(scheme, work):
+    """c++ with our generated cases' flags (no -ffast-math: ours has none) → the executable."""
+    exe = os.path.join(work, "hand_" + scheme)
+    cxx = os.environ.get("CXX") or "c++"
+    cmd = cxx.split() + HAND_FLAGS + [os.path.join(HERE, "hand", scheme + ".cpp"), "-o", exe]
+    rc, _, err, _, _ = run_measured(cmd, work, None, "hand_%s_build" % scheme)
+    check_rc(rc, cmd, work, "hand_%s_build" % scheme, err)
+    return exe
+
+
+def run_hand(exe, init, cwd, steps, threads, log_name, dump=None):
+    cmd = [exe, init, str(steps), str(threads)] + ([dump] if dump else [])
+    env = dict(os.environ, OMP_NUM_THREADS=str(threads))
+    rc, out, err, wall, usage = run_measured(cmd, cwd, env, log_name)
+    check_rc(rc, cmd, cwd, log_name, err)
+    m = HAND_LOOP.search(out)
+    if not m:
+        raise Failure("no loop line from %s (%s/%s.stdout)" % (exe, cwd, log_name))
+    return rusage_run(float(m.group(1)), int(m.group(3)), int(m.group(2)), usage, wall)
+
+
+def read_vtk_columns(path):
+    """A legacy ASCII VTK file our executables write → {"r.x": [...], "v.y": [...], "id": [...]}."""
+    with open(path) as f:
+        tok = f.read().split()
+    k = tok.index("POINTS")
+    n = int(tok[k + 1])
+    vals = tok[k + 3:k + 3 + 3 * n]
+    cols = {"r." + c: [float(vals[3 * i + a]) for i in range(n)] for a, c in enumerate("xyz")}
+    k = tok.index("POINT_DATA")
+    count, k = int(tok[k + 4]), k + 5
+    for _ in range(count):
+        name, comps, tuples = tok[k], int(tok[k + 1]), int(tok[k + 2])
+        vals = tok[k + 4:k + 4 + comps * tuples]
+        k += 4 + comps * tuples
+        if comps == 1:
+            cols[name] = [float(x) for x in vals]
+        else:
+            for a in range(comps):
+                cols[name + "." + "xyz"[a]] = [float(vals[comps * i + a]) for i in range(tuples)]
+    return cols
+
+
+def read_csv_columns(path):
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+        rows = [line.split(",") for line in f if line.strip()]
+    return {h: [float(r[k]) for r in rows] for k, h in enumerate(head)}
+
+
+def compare_states(ours, hand):
+    """Matches particles by id; for every column of `hand` (but id): the largest |ours - hand| over
+    the largest |ours| of that column (a relative error of the field). → (worst, column, n)."""
+    pos = {int(round(x)): k for k, x in enumerate(ours["id"])}
+    if len(pos) != len(hand["id"]):
+        raise Failure("%d particles in ours, %d in the hand-written run" % (len(pos), len(hand["id"])))
+    order = []
+    for x in hand["id"]:
+        if int(round(x)) not in pos:
+            raise Failure("particle id %d of the hand-written run is not in ours" % int(round(x)))
+        order.append(pos[int(round(x))])
+    worst, where = 0.0, ""
+    for name, col in hand.items():
+        if name == "id":
+            continue
+        if name not in ours:
+            raise Failure("our output has no column %s" % name)
+        ref = ours[name]
+        scale = max(abs(v) for v in ref) or 1.0
+        err = max(abs(ref[o] - h) for o, h in zip(order, col)) / scale
+        if err > worst or not where:
+            worst, where = err, name
+    return worst, where, len(order)
+
+
+def last_vtk(folder):
+    files = sorted(f for f in os.listdir(folder) if f.startswith("step_") and f.endswith(".vtk"))
+    if not files:
+        raise Failure("no step_*.vtk in " + folder)
+    return os.path.join(folder, files[-1]), os.path.join(folder, files[0])
+
+
+def write_state(exe, cwd, steps, out_name, log_name):
+    """Our executable from its start for STEPS steps (0: only the start), 1 thread, as VTK into
+    cwd/OUT_NAME (emptied first); → the last file written."""
+    out = os.path.join(cwd, out_name)
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [exe, "--format", "vtk", "--quiet", "--threads", "1", "--max-steps", str(steps), "--out", out]
+    rc, _, err, _, _ = run_measured(cmd, cwd, dict(os.environ, OMP_NUM_THREADS="1"), log_name)
+    check_rc(rc, cmd, cwd, log_name, err)
+    return last_vtk(out)[0]

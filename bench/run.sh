@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/run.sh — Nauticle's benchmarks against LIGGGHTS, PySPH and a hand-written loop, in one command.
+# bench/run.sh — Nauticle's benchmarks against LIGGGHTS, PySPH and hand-written C++ loops (bench/hand), in one command.
 #
 #   bench/run.sh [--quick] [--cases a,b,...] [--runs N] [--out FILE.md] [--nautc PATH]
 #                [--no-peers] [--no-install] [--list]
@@ -9,7 +9,7 @@
 #    --quick, --no-peers or --no-install; a peer that cannot be installed is left out with a note.
 # 3. Runs bench/bench.py: builds the cases with nautc, runs each (3 times, --quick once), prints the
 #    table and writes it as Markdown to build/bench/results-DATE.md (or --out).
-# --cases takes names, groups (dem, sph, gravity, paper, sweep, build) or patterns; --list shows them.
+# --cases takes names, groups (dem, sph, gravity, paper, sweep, hand, build) or patterns; --list shows them.
 # --quick: small sizes, few steps, one run, no PySPH (about a minute on a quiet machine; for CI).
 set -euo pipefail
 

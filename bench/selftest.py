@@ -106,6 +106,98 @@ def table_ratio_is_peer_median_over_ours():
     assert dict(zip(head, rows["p_p1"]))["peer/ours"] == "—"
 
 
+VTK = """# vtk DataFile Version 4.2
+nauticle case t
+ASCII
+DATASET POLYDATA
+FIELD FieldData 1
+time 1 1 double
+0
+POINTS 3 double
+0 0 0
+1 0.5 0
+2 1 0
+VERTICES 3 6
+1 0
+1 1
+1 2
+POINT_DATA 3
+FIELD FieldData 3
+id 1 3 vtktypeint64
+7
+8
+9
+rho 1 3 double
+1000
+1001
+1002
+v 3 3 double
+1 -1 0
+2 -2 0
+4 -4 0
+"""
+
+
+@check
+def vtk_columns_parse_points_scalars_and_vectors():
+    with tempfile.TemporaryDirectory() as d:
+        path = os.path.join(d, "step_000000.vtk")
+        open(path, "w").write(VTK)
+        cols = bl.read_vtk_columns(path)
+        assert cols["id"] == [7, 8, 9] and cols["rho"] == [1000, 1001, 1002], cols
+        assert cols["r.y"] == [0, 0.5, 1] and cols["v.x"] == [1, 2, 4] and cols["v.y"] == [-1, -2, -4], cols
+        assert bl.last_vtk(d)[0] == path
+
+
+@check
+def state_comparison_matches_by_id_and_is_relative_to_the_column():
+    ours = {"id": [7, 8, 9], "r.x": [0.0, 1.0, 2.0], "v.x": [1.0, 2.0, 4.0]}
+    same = {"id": [9, 7, 8], "r.x": [2.0, 0.0, 1.0], "v.x": [4.0, 1.0, 2.0]}  # another order
+    assert bl.compare_states(ours, same) == (0.0, "r.x", 3)
+    off = {"id": [9, 7, 8], "r.x": [2.0, 0.0, 1.0], "v.x": [4.0, 1.0, 2.4]}   # 0.4 off in a column of max 4
+    err, col, n = bl.compare_states(ours, off)
+    assert abs(err - 0.1) < 1e-12 and col == "v.x" and n == 3, (err, col)
+    for bad in ({"id": [7, 8], "r.x": [0.0, 1.0]}, {"id": [7, 8, 10], "r.x": [0.0, 1.0, 2.0]},
+                {"id": [7, 8, 9], "u.x": [0.0, 0.0, 0.0]}):
+        try:
+            bl.compare_states(ours, bad)
+        except bl.Failure:
+            continue
+        raise AssertionError("must fail: %r" % bad)
+
+
+@check
+def hand_loop_line_parses():
+    m = bl.HAND_LOOP.search("loop 1.250000 s for 300 steps with 3393 particles\n")
+    assert m and float(m.group(1)) == 1.25 and m.group(2) == "300" and m.group(3) == "3393"
+
+
+@check
+def every_hand_row_has_its_ours_in_the_same_block_and_its_source():
+    for quick in (False, True):
+        for block in bench.plan(quick, True):
+            names = {c.name for c in block}
+            for c in block:
+                if c.kind == "hand":
+                    assert any(o.hand == c.name for o in block), c.name
+                    assert os.path.exists(os.path.join(bl.HERE, "hand", c.spec["scheme"] + ".cpp")), c.name
+                assert c.hand is None or c.hand in names, c.name
+    schemes = {c.spec["scheme"] for b in bench.plan(False, True) for c in b if c.kind == "hand"}
+    assert schemes == {"sph", "dem", "gravity", "md", "dvm", "sfm"}, schemes
+    assert "-ffast-math" not in bl.HAND_FLAGS and "-march=native" in bl.HAND_FLAGS
+
+
+@check
+def table_ratio_ours_over_hand():
+    ours = bench.Case("ours_x_t1", "hand", "ntl", 1, 10, hand="hand_x_t1")
+    hand = bench.Case("hand_x_t1", "hand", "hand", 1, 10, scheme="x")
+    ours.runs = [bl.Run(s, 100, 10, s, 2**20, s) for s in (3.0, 4.0, 5.0)]
+    hand.runs = [bl.Run(s, 100, 10, 2 * s, 2**20, s) for s in (1.0, 2.0, 9.0)]
+    rows = {r[0]: dict(zip(bench.HEAD, r)) for r in bench.table_rows([ours, hand])}
+    assert rows["ours_x_t1"]["ours/hand"] == "2.00" and rows["ours_x_t1"]["CPU ours/hand"] == "1.00", rows
+    assert rows["hand_x_t1"]["ours/hand"] == "—"
+
+
 def main():
     passed = failed = 0
     for fn in CHECKS:
