@@ -1,7 +1,9 @@
 # The examples (examples/*/) and the tutorial (docs/tutorial.md) through the real nautc:
 #   test_examples       (e2e)  each example compiles and runs a few steps with output off; the
 #                              tutorial's code blocks pass `nautc check`; the paper's XML forms import
-#                              to cases that run like the hand-written ones.
+#                              to cases that run like the hand-written ones; the Cahn–Hilliard
+#                              case's sph.L0 on its sphere has the surface Laplacian's scale (one
+#                              more small compile, about 6 s).
 #   test_examples_slow  (slow) each paper case runs to its end; its qualitative result is computed
 #                              from the output files.
 # The tests share one nautc build cache (work/cache), so every compile after the first is a hit.
@@ -13,6 +15,7 @@ set(NAUT_EXAMPLES_DEFS
 
 naut_gtest(test_examples e2e
   SOURCES example_util.cpp examples_test.cpp tutorial_test.cpp import_test.cpp
+          sphere_operators_test.cpp
   DEPS nrt PROPERTIES TIMEOUT 300)
 target_compile_definitions(test_examples PRIVATE ${NAUT_EXAMPLES_DEFS})
 add_dependencies(test_examples nautc nrt)

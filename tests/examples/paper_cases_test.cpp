@@ -4,8 +4,8 @@
 //     is below half the amplitude in the first;
 //   - evacuation (§5.3): every person has left the building (y <= 0) before t = 60 s, and the
 //     form as printed in the paper (`--set as_printed=1`) takes 30–60 s;
-//   - Cahn–Hilliard on a sphere (§5.2): the phases have separated by t = 150 s (mean |c| > 0.75
-//     and rising, total c conserved); mean |c| passes 0.8 when the run goes on to 240 s.
+//   - Cahn–Hilliard on a sphere (§5.2): the phases have separated by t = 150 s (mean |c| at
+//     0.80 ± 0.03 and rising, total c conserved); mean |c| passes 0.8 by t = 240 s.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -110,8 +110,12 @@ std::pair<double, double> mean_abs_and_mean_c(const nrt::io::Snapshot& s) {
 
 // To the paper's end, 150 s: the phases have formed (mean |c| far above the 0.5 of the initial
 // noise and still rising as the domains coarsen, c bounded near ±1) and the total of c is
-// conserved. The "mean |c| above 0.8" is not reached by 150 s: 0.785–0.796 over four
-// seeds (README); the next test shows it is reached as the coarsening goes on.
+// conserved. The paper's model puts mean |c| at 150 s at 0.7975 ± 0.0053 over 40 random initial
+// fields (0.785–0.807; the default seed gives 0.793), so the "above 0.8" holds for 15 of
+// the 40 (README, check_model.py). The band 0.77–0.83 is 5–6 standard deviations of that spread
+// each way. (It is not a sharp check of the Laplacian's scale: scaled by 0.8 or 1.25 it gives 0.810
+// or 0.791; SphereOperators checks the scale to 2 %.) The next test shows 0.8 is passed as the
+// coarsening goes on.
 TEST(PaperCases, CahnHilliardPhasesSeparateByThePapersEnd) {
   const auto files = run_to_end("cahn_hilliard_sphere", "end_cahn_hilliard");
   ASSERT_GE(files.size(), 10u);
@@ -125,7 +129,8 @@ TEST(PaperCases, CahnHilliardPhasesSeparateByThePapersEnd) {
   std::cout << "mean |c|: " << m0 << " at t = 0, " << m_mid << " at t = " << middle.time << " s, "
             << m1 << " at t = " << last.time << " s\n";
   EXPECT_NEAR(m0, 0.5, 0.05) << "uniform noise in (-1, 1)";
-  EXPECT_GT(m1, 0.75) << "separated into c = ±1 domains";
+  EXPECT_GT(m1, 0.77) << "separated into c = ±1 domains, coarsened as far as the paper's model";
+  EXPECT_LT(m1, 0.83) << "coarsened faster than the paper's model";
   EXPECT_GT(m1, m_mid + 0.05) << "the domains coarsen";
   EXPECT_NEAR(c1, c0, 1e-9) << "the Cahn-Hilliard equation conserves the total of c";
   EXPECT_NEAR(c_mid, c0, 1e-9);
