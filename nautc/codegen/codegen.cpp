@@ -136,6 +136,10 @@ void emit_fields(Gen& g) {
                                  cpp_string(sym.name + ".prev"), member,
                                  sym.antisymmetric ? "true" : "false"));
   }
+  if (!verlet_reach(g).empty()) {
+    g.w.line("std::vector<V> nrt_list_r;  // the Verlet list's reference positions");
+    visits.push_back("f(\"nrt.list_r\", nrt_list_r, nrt::FieldTraits{false, true});");
+  }
   g.w.blank();
   g.w.line("template <class F>");
   g.w.open("void visit(F&& f) {");

@@ -24,6 +24,14 @@ struct CodegenOptions {
   std::string source_name;         ///< the banner's file name (default: case_name + ".ntl")
   std::string source_dir = ".";    ///< base of the case's relative file paths at run time
   bool line_directives = true;
+  /// Neighbour passes read a Verlet list (nrt/verlet.hpp) kept across steps when the case allows
+  /// it (fused, r written, every radius a constant or param, a skin that is not statically 0);
+  /// its order differs from scanning the cells every step, so such a case is no longer bit-equal
+  /// to its --no-fusion form (equal to rounding; tests/unit/codegen/verlet_e2e_test.cpp). Its
+  /// reference positions are an output field, "nrt.list_r". false: the passes between two
+  /// position updates share a list recorded by the first (same order as the cells: bit-equal).
+  /// The MPI flavour sets it false (VerletList uses the serial State's grid and stale flag).
+  bool verlet = true;
 };
 
 std::string generate_cpp(const lower::LoopProgram& program, const SourceManager& sources,

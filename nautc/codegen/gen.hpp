@@ -31,6 +31,9 @@ struct Gen {
   bool has_scratch() const;
 };
 
+/// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
+/// neighbour pass has a constant or param radius, r is written, fusion on), else "" (step.cpp).
+std::string verlet_reach(const Gen& g);
 /// Writes `nrt::Status Case::step(nrt::State<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -58,13 +59,162 @@ std::string cell_extreme(const Gen& g, const char* op) {
   return s;
 }
 
+/// How a neighbour pass finds its candidates: scanning the 27 cells around i, or reading the
+/// step's pair list (nrt/pair_list.hpp), which the first pass of a group builds.
+enum class ListUse : std::uint8_t { cells, build, read };
+
+/// For every stage: the neighbour passes that run between two position updates share one pair
+/// list when there are two or more of them (one pass alone gains nothing from a list). Without
+/// fusion (the reference form, one pass per pair sum) every pass scans its own cells.
+std::vector<ListUse> plan_pair_lists(const lower::LoopProgram& lp) {
+  std::vector<ListUse> use(lp.stages.size(), ListUse::cells);
+  if (!lp.fused) return use;
+  std::vector<std::size_t> group;
+  auto flush = [&] {
+    if (group.size() >= 2)
+      for (std::size_t k = 0; k < group.size(); ++k)
+        use[group[k]] = k == 0 ? ListUse::build : ListUse::read;
+    group.clear();
+  };
+  for (std::size_t k = 0; k < lp.stages.size(); ++k) {
+    if (std::holds_alternative<lower::Rebuild>(lp.stages[k])) flush();
+    const auto* l = std::get_if<Loop>(&lp.stages[k]);
+    if (l && l->kind == LoopKind::cells) group.push_back(k);
+  }
+  flush();
+  return use;
+}
+
+bool uses_pair_list(const lower::LoopProgram& lp) {
+  for (ListUse u : plan_pair_lists(lp))
+    if (u != ListUse::cells) return true;
+  return false;
+}
+
+/// The value of a constant expression per component (numbers, consts, vectors, negation and
+/// + - * /, a scalar broadcast to `dims`), or empty when it does not fold here.
+std::vector<double> fold_const(const ast::Program& p, const ast::Expr& e, int dims) {
+  using Values = std::vector<double>;
+  if (const auto* n = std::get_if<ast::NumberLit>(&e.node)) return Values{n->value};
+  if (std::holds_alternative<ast::NameRef>(e.node)) {
+    const int k = lower::symbol_of(p, e);
+    if (k < 0 || p.symbols[k].kind != ast::SymbolKind::const_ || !p.symbols[k].value) return {};
+    const ast::ConstValue& v = *p.symbols[k].value;
+    if (v.type.shape == Shape::scalar) return Values{v.v[0]};
+    if (v.type.shape != Shape::vector) return {};
+    return Values(v.v.begin(), v.v.begin() + dims);
+  }
+  if (const auto* l = std::get_if<ast::VectorLit>(&e.node)) {
+    Values out;
+    for (const auto& x : l->elems) {
+      Values c = x ? fold_const(p, *x, dims) : Values{};
+      if (c.size() != 1) return {};
+      out.push_back(c[0]);
+    }
+    return out;
+  }
+  if (const auto* u = std::get_if<ast::Unary>(&e.node)) {
+    Values c =
+        u->op == ast::UnaryOp::neg && u->operand ? fold_const(p, *u->operand, dims) : Values{};
+    for (double& x : c) x = -x;
+    return c;
+  }
+  const auto* b = std::get_if<ast::Binary>(&e.node);
+  if (!b || !b->lhs || !b->rhs || b->op > ast::BinaryOp::div) return {};
+  Values x = fold_const(p, *b->lhs, dims), y = fold_const(p, *b->rhs, dims);
+  if (x.empty() || y.empty() || (x.size() != y.size() && x.size() != 1 && y.size() != 1)) return {};
+  Values out(std::max(x.size(), y.size()));
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const double a = x[x.size() == 1 ? 0 : k], c = y[y.size() == 1 ? 0 : k];
+    out[k] = b->op == ast::BinaryOp::add   ? a + c
+             : b->op == ast::BinaryOp::sub ? a - c
+             : b->op == ast::BinaryOp::mul ? a * c
+                                           : a / c;
+  }
+  return out;
+}
+
+const ast::Expr* domain_value(const ast::Program& p, const char* key) {
+  if (!p.domain) return nullptr;
+  for (const auto& e : p.domain->entries)
+    if (e.key.name == key) return e.value.get();
+  return nullptr;
+}
+
+/// False when the skin folds at compile time and is not positive: the smallest grid cell width
+/// (the runtime's (max - min) / floor((max - min) / cell)) minus the largest radius.
+bool skin_may_be_positive(const ast::Program& p, const std::vector<const ast::Expr*>& radii) {
+  const int dims = p.dimensions;
+  const ast::Expr *lo = domain_value(p, "min"), *hi = domain_value(p, "max"),
+                  *cell = domain_value(p, "cell");
+  if (!lo || !hi || !cell) return true;
+  auto axes = [&](const ast::Expr& e) {
+    std::vector<double> v = fold_const(p, e, dims);
+    if (v.size() == 1) v.assign(dims, v[0]);
+    return v;
+  };
+  const std::vector<double> a = axes(*lo), b = axes(*hi), c = axes(*cell);
+  if (a.size() != std::size_t(dims) || b.size() != a.size() || c.size() != a.size()) return true;
+  double width = std::numeric_limits<double>::infinity(), cell_min = width;
+  for (int k = 0; k < dims; ++k) {
+    const double cells = std::max(1.0, std::floor((b[k] - a[k]) / c[k] + 1e-9));
+    width = std::min(width, (b[k] - a[k]) / cells);
+    cell_min = std::min(cell_min, c[k]);
+  }
+  double reach = 0.0;
+  for (const ast::Expr* r : radii) {
+    const std::vector<double> v = r ? fold_const(p, *r, dims) : std::vector<double>{cell_min};
+    if (v.size() != 1) return true;
+    reach = std::max(reach, v[0]);
+  }
+  return width - reach > 0.0;
+}
+
+}  // namespace
+
+std::string verlet_reach(const Gen& g) {
+  const auto& lp = g.lp;
+  if (!g.opt.verlet || !lp.fused || !lp.writes_r || !lp.has_pairs) return "";
+  std::vector<std::string> radii;
+  std::vector<const ast::Expr*> exprs;  // nullptr: `within cell`
+  for (const auto& st : lp.stages) {
+    const auto* l = std::get_if<Loop>(&st);
+    if (!l || l->kind != LoopKind::cells) continue;
+    for (const auto& s : l->sums) {
+      const auto& in = g.p.pair_instances.at(s.instance);
+      std::string text;
+      if (in.within_kind == ast::WithinKind::cell) {
+        text = cell_extreme(g, "min");
+        exprs.push_back(nullptr);
+      } else if (in.within_kind == ast::WithinKind::expr && in.within &&
+                 in.within->type.locality <= Locality::param) {
+        text = g.ex.emit(*in.within, ExprContext{});
+        exprs.push_back(in.within.get());
+      } else {
+        return "";  // a radius that changes during the run or per pair: no common bound
+      }
+      if (std::find(radii.begin(), radii.end(), text) == radii.end()) radii.push_back(text);
+    }
+  }
+  if (radii.empty() || !skin_may_be_positive(g.p, exprs)) return "";
+  std::string reach = radii[0];
+  for (std::size_t k = 1; k < radii.size(); ++k)
+    reach = fmt::format("nrt::max({}, {})", reach, radii[k]);
+  return reach;
+}
+
+namespace {
+
 /// Emits one Loop stage.
 class LoopWriter {
  public:
-  LoopWriter(Gen& g, const Loop& loop, int number) : g_(g), loop_(loop), number_(number) {}
+  LoopWriter(Gen& g, const Loop& loop, int number, ListUse list, bool verlet)
+      : g_(g), loop_(loop), number_(number), list_(list), verlet_(verlet) {}
 
   void write() {
     Writer& w = g_.w;
+    split_ = loop_.kind == LoopKind::all_pairs;
+    for (const auto& s : loop_.sums) split_ = split_ && !inst(s).including_self;
     w.blank();
     w.line(header());
     w.open("{");
@@ -76,6 +226,8 @@ class LoopWriter {
     if (!loop_.sums.empty()) sums();
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
     w.close();
+    if (list_ == ListUse::build)
+      w.line("if (!L.complete()) L.build(nb, P.r.data(), n, list_reach2);  // a particle had more");
     epilogue();
     w.close();
   }
@@ -120,12 +272,25 @@ class LoopWriter {
     if (loop_.kind == LoopKind::all_pairs && stores && g_.lp.has_pairs)
       w.line("s.neighbours();  // sort now: a later pass must not reorder the stored sums");
     if (loop_.kind == LoopKind::cells) {
+      if (verlet_)
+        w.line("const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max);  // kept or rebuilt");
       w.line("const auto& nb = s.neighbours();");
       for (int f : loop_.refresh)
         w.line(fmt::format("s.refresh({}{});", g_.ex.field_array(f),
                            g_.p.symbols[f].antisymmetric ? ", true" : ""));
     }
     w.line("const int n = s.n;");
+    if (list_ != ListUse::cells && !verlet_) w.line("auto& L = pair_list();");
+    if (list_ == ListUse::build) {
+      w.line("// this pass records the candidates within the largest cell width for the passes");
+      w.line("// up to the next position update (same terms, same order as scanning the cells)");
+      w.line(fmt::format("const double list_reach = {};", cell_extreme(g_, "max")));
+      w.line("const double list_reach2 = list_reach * list_reach;");
+      w.line("L.start(n);");
+    }
+    if (split_)
+      w.line(fmt::format("const nrt::SoaPositions<{}> X(P.r.data(), n);  // unit-stride loads",
+                         g_.p.dimensions));
     for (const auto& s : loop_.sums)
       if (s.stored) w.line(fmt::format("{}.resize(n);", g_.ex.sum_array(s.id)));
     for (const auto& a : loop_.body)
@@ -172,28 +337,23 @@ class LoopWriter {
   void sums() {
     Writer& w = g_.w;
     bool need_n = false, need_d = loop_.kind == LoopKind::cells;
-    split_ = loop_.kind == LoopKind::all_pairs;
     for (const auto& s : loop_.sums) {
-      w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
-                         zero_of(g_, s.type)));
+      if (split_)
+        w.line(fmt::format("alignas(64) nrt::Lanes<{}> {}_l = {{}};", g_.ex.value_type(s.type),
+                           g_.ex.sum_local(s.id)));
+      else
+        w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
+                           zero_of(g_, s.type)));
       need_n = need_n || instance_uses(g_.p, inst(s), "n_ij");
       need_d = need_d || need_n || instance_uses(g_.p, inst(s), "d_ij");
-      split_ = split_ && !inst(s).including_self;
     }
-    if (loop_.kind == LoopKind::cells) {
-      w.line("const int ci = nb.cell_of(i);");
-      w.open("for (int o = 0; o < nb.stencil_size(); ++o) {");
-      w.line("const int c = ci + nb.stencil(o);");
-      w.open("for (int j = nb.cell_begin(c), e = nb.cell_end(c); j < e; ++j) {");
-    } else if (split_) {
-      // j < i, then j > i: a loop body without a branch (it vectorises).
-      w.open("for (int half = 0; half < 2; ++half) {");
-      w.open("for (int j = half ? i + 1 : 0, e = half ? n : i; j < e; ++j) {");
-    } else {
-      w.open("for (int j = 0; j < n; ++j) {");
-    }
-    w.line("const V r_ij = P.r[j] - P.r[i];");
+    open_candidates();
+    w.line(split_ ? "const V r_ij = X.at(j) - r_i;" : "const V r_ij = P.r[j] - P.r[i];");
     w.line("const double d2 = nrt::dot(r_ij, r_ij);");
+    if (list_ == ListUse::build) {
+      w.line("list_i[kept < list_last ? kept : list_last] = j;  // kept only if within list_reach");
+      w.line("kept += d2 < list_reach2 ? 1 : 0;");
+    }
     if (loop_.kind == LoopKind::cells) w.line("if (!(d2 < reach2)) continue;");
     if (need_d) w.line("const double d_ij = std::sqrt(d2);");
     if (need_n) w.line("const V n_ij = d_ij > 0.0 ? r_ij / d_ij : V{};");
@@ -214,11 +374,55 @@ class LoopWriter {
       }
       k = end;
     }
-    w.close();
-    if (loop_.kind == LoopKind::cells || split_) w.close();
+    close_candidates();
     for (const auto& s : loop_.sums)
       if (s.stored)
         w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
+  }
+
+  /// Opens the loop over the candidates j of i: the pair list, the 3^D cells (recording the
+  /// list when this pass builds it), every other particle in lanes, or every particle.
+  void open_candidates() {
+    Writer& w = g_.w;
+    if (loop_.kind == LoopKind::cells && list_ == ListUse::read) {
+      w.open("for (int k = L.begin(i), e = L.end(i); k < e; ++k) {");
+      w.line("const int j = L.at(k);");
+    } else if (loop_.kind == LoopKind::cells) {
+      if (list_ == ListUse::build) {
+        w.line("int* const list_i = L.slots_of(i);");
+        w.line("const int list_last = L.slots() - 1;");
+        w.line("int kept = 0;");
+      }
+      w.line("const int ci = nb.cell_of(i);");
+      w.open("for (int o = 0; o < nb.stencil_size(); ++o) {");
+      w.line("const int c = ci + nb.stencil(o);");
+      w.open("for (int j = nb.cell_begin(c), e = nb.cell_end(c); j < e; ++j) {");
+    } else if (split_) {
+      // Every j != i, in blocks of lanes: a branch-free body that vectorises, with a summation
+      // order that depends on i and n only (nrt/pairs.hpp).
+      w.line("const V r_i = P.r[i];");
+      w.open("nrt::for_each_other(i, n, [&](const int j, const int l) {");
+    } else {
+      w.open("for (int j = 0; j < n; ++j) {");
+    }
+  }
+
+  /// Closes what open_candidates opened (lane totals, the recorded list's count).
+  void close_candidates() {
+    Writer& w = g_.w;
+    if (split_) {
+      w.close("});");
+      for (const auto& s : loop_.sums)
+        w.line(fmt::format("const {0} {1} = nrt::lane_total<{0}>({1}_l);", g_.ex.value_type(s.type),
+                           g_.ex.sum_local(s.id)));
+    } else {
+      w.close();
+      if (loop_.kind == LoopKind::cells && list_ == ListUse::cells) w.close();
+      if (list_ == ListUse::build) {
+        w.close();
+        w.line("L.set_count(i, kept);");
+      }
+    }
   }
 
   /// When a pair counts: 0 < d_ij < radius (or every other particle), j == i with `including self`.
@@ -250,8 +454,14 @@ class LoopWriter {
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
     for (const auto& l : in.lets) w.line(let_text(l));
-    w.line(fmt::format("{} += {};", g_.ex.sum_local(s.id), g_.ex.emit_as(*in.sum, s.type, c)));
+    w.line(accumulate(s, g_.ex.emit_as(*in.sum, s.type, c)) + ";");
     w.close();
+  }
+
+  /// `s0 += term`, or in a lane-split all-pairs pass `nrt::lane_add(s0_l, l, term)`.
+  std::string accumulate(const lower::PairSum& s, const std::string& term) const {
+    if (split_) return fmt::format("nrt::lane_add({}_l, l, {})", g_.ex.sum_local(s.id), term);
+    return fmt::format("{} += {}", g_.ex.sum_local(s.id), term);
   }
 
   std::string let_text(const ast::PairInstance::Let& l) const {
@@ -293,8 +503,7 @@ class LoopWriter {
       g_.line_directive(in.sum ? in.sum->range : SourceRange{});
       for (const auto& l : in.lets)
         if (done.insert(g_.ex.let(l.symbol)).second) w.line(let_text(l));
-      w.line(fmt::format("{} += {};  // {}", g_.ex.sum_local(s.id),
-                         g_.ex.emit_as(*in.sum, s.type, c),
+      w.line(fmt::format("{};  // {}", accumulate(s, g_.ex.emit_as(*in.sum, s.type, c)),
                          comment_text(in.call ? in.call->callee : "pair")));
     }
     w.close();
@@ -371,6 +580,8 @@ class LoopWriter {
   Gen& g_;
   const Loop& loop_;
   int number_;
+  ListUse list_;
+  bool verlet_;  ///< the list is the step's Verlet list (VL), prepared before the pass
   std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
   std::map<int, std::string> radius_;   ///< sum id -> the variable holding its radius
   bool split_ = false;  ///< all-pairs loop in two halves around j == i (no j != i test)
@@ -413,6 +624,21 @@ void write_reduce(Gen& g, const lower::Reduce& r) {
 }  // namespace
 
 void emit_scratch(Gen& g) {
+  if (!verlet_reach(g).empty()) {
+    g.w.blank();
+    g.w.line("// ---- the Verlet pair list: kept across position updates while within its skin");
+    g.w.open(fmt::format("nrt::VerletList<{}>& verlet() {{", g.p.dimensions));
+    g.w.line(fmt::format("static nrt::VerletList<{}> L;", g.p.dimensions));
+    g.w.line("return L;");
+    g.w.close();
+  } else if (uses_pair_list(g.lp)) {
+    g.w.blank();
+    g.w.line("// ---- the pair list shared by the neighbour passes between position updates");
+    g.w.open("nrt::PairList& pair_list() {");
+    g.w.line("static nrt::PairList L;");
+    g.w.line("return L;");
+    g.w.close();
+  }
   if (!g.has_scratch()) return;
   g.w.blank();
   g.w.line("// ---- the step's scratch arrays: pair sums read after their pass, write buffers");
@@ -446,9 +672,22 @@ void emit_step(Gen& g) {
   g.w.line("(void)G;");
   if (g.has_scratch()) g.w.line("Scratch& S = scratch();");
   int number = 0;
-  for (const auto& st : g.lp.stages) {
+  std::vector<ListUse> lists = plan_pair_lists(g.lp);
+  const std::string reach_max = verlet_reach(g);
+  const bool verlet = !reach_max.empty();
+  if (verlet) {
+    g.w.line("auto& VL = verlet();");
+    g.w.line("// the largest interaction radius; the skin is the smallest cell width minus it");
+    g.w.line("const double reach_max = " + reach_max + ";");
+    for (std::size_t k = 0; k < lists.size(); ++k) {
+      const auto* l = std::get_if<Loop>(&g.lp.stages[k]);
+      if (l && l->kind == LoopKind::cells) lists[k] = ListUse::read;
+    }
+  }
+  for (std::size_t k = 0; k < g.lp.stages.size(); ++k) {
+    const auto& st = g.lp.stages[k];
     if (const auto* l = std::get_if<Loop>(&st)) {
-      LoopWriter(g, *l, number++).write();
+      LoopWriter(g, *l, number++, lists[k], verlet).write();
     } else if (const auto* gs = std::get_if<lower::GlobalSet>(&st)) {
       write_global(g, *gs);
     } else if (const auto* r = std::get_if<lower::Reduce>(&st)) {
@@ -456,6 +695,8 @@ void emit_step(Gen& g) {
     } else {
       g.w.line(
           "s.moved();  // r was written: confine now; the cell list is rebuilt when next used");
+      if (verlet)
+        g.w.line("VL.moved(s, P.r, P.nrt_list_r, reach_max);  // ... unless all are within skin/2");
     }
   }
   g.w.line("return nrt::Status::ok;");

@@ -88,6 +88,7 @@ struct LoopProgram {
   bool writes_r = false;
   bool writes_dt = false;
   bool has_pairs = false;  ///< some stage is a cells loop (the case needs neighbours)
+  bool fused = true;       ///< lowered with fusion (false: the one-pass-per-sum reference form)
   int r_symbol = -1;       ///< Program::symbols index of `r` (-1 when sema has none)
 };
 

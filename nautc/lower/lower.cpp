@@ -401,7 +401,9 @@ class Lowerer {
 
 lower::LoopProgram lower_program(const ast::Program& program, Diagnostics& diags,
                                  const LowerOptions& opts) {
-  return Lowerer(program, diags, opts).run();
+  lower::LoopProgram lp = Lowerer(program, diags, opts).run();
+  lp.fused = opts.fusion;
+  return lp;
 }
 
 }  // namespace naut

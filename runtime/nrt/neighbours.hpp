@@ -26,6 +26,9 @@
 #include <vector>
 
 #include "nrt/domain.hpp"
+#include "nrt/pair_list.hpp"
+#include "nrt/pairs.hpp"
+#include "nrt/verlet.hpp"
 
 namespace nrt {
 

@@ -37,3 +37,6 @@ target_compile_definitions(test_rt_e2e PRIVATE
   HAND_CASE="$<TARGET_FILE:hand_case>" HAND_CASE_PAR="$<TARGET_FILE:hand_case_par>"
   HAND_FREEFALL="$<TARGET_FILE:hand_freefall>" HAND_GHOSTS="$<TARGET_FILE:hand_ghosts>")
 add_dependencies(test_rt_e2e hand_case hand_case_par hand_freefall hand_ghosts)
+
+# The shared pair list and the all-pairs lanes (nrt/pair_list.hpp, nrt/pairs.hpp).
+naut_gtest(test_rt_pairs unit SOURCES pairs_test.cpp verlet_test.cpp DEPS nrt)

@@ -1,1 +1,9 @@
 naut_gtest(test_codegen unit SOURCES codegen_test.cpp DEPS naut_codegen naut_lower)
+
+# The Verlet list end to end: nautc builds cases/verlet.ntl; restart, threads, reference form.
+naut_gtest(test_verlet_e2e e2e SOURCES verlet_e2e_test.cpp DEPS nrt PROPERTIES TIMEOUT 300)
+target_compile_definitions(test_verlet_e2e PRIVATE
+  NAUTC_PATH="$<TARGET_FILE:nautc>"
+  VERLET_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/verlet.ntl"
+  VERLET_WORK="${CMAKE_CURRENT_BINARY_DIR}/verlet_work")
+add_dependencies(test_verlet_e2e nautc nrt)

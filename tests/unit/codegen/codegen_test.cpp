@@ -185,7 +185,8 @@ TEST(Codegen, FusedAndUnfusedGiveDifferentLoopsSameEquations) {
     return n;
   };
   EXPECT_EQ(count(one, "nb.stencil_size()"), 1u);
-  EXPECT_EQ(count(two, "nb.stencil_size()"), 2u);
+  EXPECT_EQ(count(two, "nb.stencil_size()"), 2u);  // the reference form: no shared pair list
+  EXPECT_EQ(count(two, "pair_list"), 0u);
 }
 
 std::size_t count_of(const std::string& s, const std::string& what) {
@@ -233,14 +234,17 @@ TEST(Codegen, QuarterPowersAndEvenDistancePowersAvoidPow) {
   EXPECT_THAT(cpp, Not(HasSubstr("nrt::pow(")));
 }
 
-TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranch) {
+TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranchInLanes) {
   Fixture f;
   f.b.field("m");
   f.b.field("a");
   f.b.eq("a", f.b.pair(f.b.at("m", Side::j), ast::WithinKind::all));
   const std::string cpp = f.generate();
-  EXPECT_THAT(cpp, HasSubstr("for (int half = 0; half < 2; ++half) {"));
-  EXPECT_THAT(cpp, HasSubstr("for (int j = half ? i + 1 : 0, e = half ? n : i; j < e; ++j) {"));
+  EXPECT_THAT(cpp, HasSubstr("const nrt::SoaPositions<2> X(P.r.data(), n);"));
+  EXPECT_THAT(cpp, HasSubstr("alignas(64) nrt::Lanes<double> s0_l = {};"));
+  EXPECT_THAT(cpp, HasSubstr("nrt::for_each_other(i, n, [&](const int j, const int l) {"));
+  EXPECT_THAT(cpp, HasSubstr("nrt::lane_add(s0_l, l, P.f_m[j]);"));
+  EXPECT_THAT(cpp, HasSubstr("const double s0 = nrt::lane_total<double>(s0_l);"));
   EXPECT_THAT(cpp, Not(HasSubstr("j != i")));
   EXPECT_THAT(cpp, Not(HasSubstr("std::sqrt(d2)")));  // the sum needs no distance
   Fixture self;
@@ -248,7 +252,81 @@ TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranch) {
   self.b.field("a");
   self.b.eq("a", self.b.pair(self.b.at("m", Side::j), ast::WithinKind::all, nullptr, nullptr,
                              /*including_self=*/true));
-  EXPECT_THAT(self.generate(), HasSubstr("for (int j = 0; j < n; ++j) {"));
+  const std::string with_self = self.generate();
+  EXPECT_THAT(with_self, HasSubstr("for (int j = 0; j < n; ++j) {"));
+  EXPECT_THAT(with_self, Not(HasSubstr("nrt::Lanes")));
+}
+
+/// Neighbour passes between two position updates share one pair list (the first records it),
+/// a lone pass scans its cells.
+TEST(Codegen, NeighbourPassesBetweenPositionUpdatesShareAPairList) {
+  Fixture f;
+  f.b.field("c");
+  f.b.field("d");
+  f.b.field("v", Shape::vector);
+  f.b.eq("c", f.b.pair(f.b.at("d", Side::j)));
+  f.b.eq("d", f.b.pair(f.b.at("c", Side::j)));  // reads c at j: a second pass
+  f.b.eq("r", B::add(f.b.name("r"), B::mul(f.b.name("v"), f.b.name("dt"))));
+  f.b.eq("c", f.b.pair(f.b.at("d", Side::j)));  // alone after the update
+  CodegenOptions no_verlet;
+  no_verlet.verlet = false;
+  const std::string cpp = f.generate(no_verlet);
+  EXPECT_THAT(cpp, HasSubstr("nrt::PairList& pair_list() {"));
+  const auto first = cpp.find("L.start(n);");
+  const auto reads = cpp.find("for (int k = L.begin(i), e = L.end(i); k < e; ++k) {");
+  const auto moved = cpp.find("s.moved();");
+  ASSERT_NE(first, std::string::npos);
+  ASSERT_NE(reads, std::string::npos);
+  ASSERT_NE(moved, std::string::npos);
+  EXPECT_LT(first, reads);
+  EXPECT_LT(reads, moved);
+  EXPECT_THAT(cpp, HasSubstr("kept += d2 < list_reach2 ? 1 : 0;"));
+  EXPECT_THAT(cpp, HasSubstr("L.set_count(i, kept);"));
+  EXPECT_THAT(cpp, HasSubstr("if (!L.complete()) L.build(nb, P.r.data(), n, list_reach2);"));
+  // exactly one recording pass, one reading pass; the pass after the update scans its cells
+  EXPECT_EQ(cpp.find("L.start(n);", first + 1), std::string::npos);
+  EXPECT_EQ(count_of(cpp, "L.begin(i)"), 1u);
+  EXPECT_NE(cpp.find("const int ci = nb.cell_of(i);", moved), std::string::npos);
+
+  Fixture lone;
+  lone.b.field("c");
+  lone.b.field("d");
+  lone.b.eq("c", lone.b.pair(lone.b.at("d", Side::j)));
+  EXPECT_THAT(lone.generate(), Not(HasSubstr("pair_list")));
+}
+
+/// With radii that do not change during the run, every neighbour pass reads the Verlet list,
+/// prepared before it; every position update asks the list whether it can be kept; the list's
+/// reference positions are a field of the output (a restart needs them).
+TEST(Codegen, ConstantRadiiGiveAVerletListKeptAcrossPositionUpdates) {
+  Fixture f;
+  f.b.field("c");
+  f.b.field("d");
+  f.b.field("v", Shape::vector);
+  f.b.eq("c", f.b.pair(f.b.at("d", Side::j)));
+  f.b.eq("d", f.b.pair(f.b.at("c", Side::j)));
+  f.b.eq("r", B::add(f.b.name("r"), B::mul(f.b.name("v"), f.b.name("dt"))));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("nrt::VerletList<2>& verlet() {"));
+  EXPECT_THAT(cpp, HasSubstr("f(\"nrt.list_r\", nrt_list_r, nrt::FieldTraits{false, true});"));
+  EXPECT_EQ(count_of(cpp, "VL.prepare(s, P.r, P.nrt_list_r, reach_max);"), 2u);
+  EXPECT_EQ(count_of(cpp, "L.begin(i)"), 2u);
+  EXPECT_EQ(count_of(cpp, "nb.stencil_size()"), 0u);
+  const auto moved = cpp.find("s.moved();");
+  ASSERT_NE(moved, std::string::npos);
+  EXPECT_NE(cpp.find("VL.moved(s, P.r, P.nrt_list_r, reach_max);", moved), std::string::npos);
+  EXPECT_THAT(cpp, Not(HasSubstr("pair_list()")));
+  // Without fusion (the reference form) the passes scan their cells and there is no list.
+  Fixture ref;
+  ref.b.field("c");
+  ref.b.field("d");
+  ref.b.field("v", Shape::vector);
+  ref.b.eq("c", ref.b.pair(ref.b.at("d", Side::j)));
+  ref.b.eq("r", B::add(ref.b.name("r"), B::mul(ref.b.name("v"), ref.b.name("dt"))));
+  ref.lp = lower_program(ref.b.done(), ref.diags, LowerOptions{false});
+  const std::string plain = generate_cpp(ref.lp, ref.sm, {});
+  EXPECT_THAT(plain, Not(HasSubstr("VerletList")));
+  EXPECT_THAT(plain, Not(HasSubstr("nrt.list_r")));
 }
 
 /// The generated C++ compiles against the runtime headers (syntax and types only).

@@ -1,0 +1,193 @@
+// nrt::PairList (the shared neighbour list) against the cell loop it replaces, and the lane
+// machinery of all-pairs passes (nrt/pairs.hpp): coverage, lane assignment, summation order.
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "nrt/case.hpp"
+
+namespace {
+
+using nrt::Boundary;
+
+struct Case3 {
+  static constexpr int dim = 3;
+  struct Fields : nrt::Particles<3> {
+    template <class F>
+    void visit(F&&) {}
+  };
+  struct Globals {
+    double dt = 1.0;
+    template <class F>
+    void visit(F&& f) {
+      f("dt", dt, nrt::GlobalKind::var);
+    }
+  };
+};
+
+/// A state with `n` random particles in a box with one periodic, one symmetric and one cutoff
+/// axis (so the list sees periodic images and mirrors), plus a dense clump of `clump` particles.
+void fill(nrt::State<Case3>& s, int n, int clump, unsigned seed) {
+  nrt::CaseInfo<3> info;
+  info.domain.min = nrt::Vec<3>{0.0, 0.0, 0.0};
+  info.domain.max = nrt::Vec<3>{1.0, 1.1, 0.9};
+  info.domain.cell = nrt::Vec<3>::splat(0.2);
+  info.domain.boundary[0] = Boundary::periodic;
+  info.domain.boundary[1] = Boundary::symmetric;
+  info.domain.boundary[2] = Boundary::cutoff;
+  s.setup(info);
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int total = n + clump;
+  s.resize_arrays(total);
+  s.n = total;
+  for (int i = 0; i < total; ++i) {
+    const double f = i < n ? 1.0 : 0.01;  // the clump: a 0.01-wide cube near the origin
+    s.p.r[i] = nrt::Vec<3>{f * u(gen) * 0.999, f * u(gen) * 1.099, f * u(gen) * 0.899};
+    s.p.id[i] = i;
+    s.p.gid[i] = 0;
+  }
+  s.next_id = total;
+  s.stale = true;
+}
+
+/// The cell loop's candidates of i within reach2, in its order.
+std::vector<int> cell_loop(const nrt::Neighbours<3>& nb, const std::vector<nrt::Vec<3>>& r, int i,
+                           double reach2) {
+  std::vector<int> out;
+  nb.for_each_candidate(i, [&](int j) {
+    const nrt::Vec<3> d = r[j] - r[i];
+    if (nrt::dot(d, d) < reach2) out.push_back(j);
+  });
+  return out;
+}
+
+void expect_list_matches(const nrt::State<Case3>& s, const nrt::Neighbours<3>& nb,
+                         const nrt::PairList& list, double reach2) {
+  ASSERT_EQ(list.size(), s.n);
+  for (int i = 0; i < s.n; ++i) {
+    std::vector<int> got;
+    for (int k = list.begin(i), e = list.end(i); k < e; ++k) got.push_back(list.at(k));
+    ASSERT_EQ(got, cell_loop(nb, s.p.r, i, reach2)) << "particle " << i;
+  }
+}
+
+TEST(PairList, SameCandidatesInTheSameOrderAsTheCellLoop) {
+  nrt::State<Case3> s;
+  fill(s, 400, 0, 7u);
+  const auto& nb = s.neighbours();
+  ASSERT_GT(nb.n_ghost(), 0);  // periodic images and mirrors exist
+  for (const double reach : {0.2, 0.13, 0.05}) {
+    nrt::PairList list;
+    list.build(nb, s.p.r.data(), s.n, reach * reach);
+    expect_list_matches(s, nb, list, reach * reach);
+  }
+}
+
+TEST(PairList, GrowsItsSlotsForACrowdedParticle) {
+  nrt::State<Case3> s;
+  fill(s, 300, 120, 11u);  // 120 particles within 0.01 of each other: > 120 candidates each
+  const auto& nb = s.neighbours();
+  nrt::PairList list;
+  list.build(nb, s.p.r.data(), s.n, 0.04);
+  EXPECT_GT(list.slots(), 120);
+  int most = 0;
+  for (int i = 0; i < s.n; ++i) most = std::max(most, list.count(i));
+  EXPECT_GE(most, 120);
+  EXPECT_LT(most, list.slots());
+  expect_list_matches(s, nb, list, 0.04);
+  // Rebuilt after the particles moved apart: the same object gives the new candidates.
+  fill(s, 420, 0, 12u);
+  const auto& nb2 = s.neighbours();
+  list.build(nb2, s.p.r.data(), s.n, 0.04);
+  expect_list_matches(s, nb2, list, 0.04);
+}
+
+/// What a recording pass does (nautc/codegen/step.cpp): the branch-free cursor over the cells.
+void record(const nrt::State<Case3>& s, const nrt::Neighbours<3>& nb, nrt::PairList& list,
+            double reach2) {
+  list.start(s.n);
+  for (int i = 0; i < s.n; ++i) {
+    int* out = list.slots_of(i);
+    const int last = list.slots() - 1;
+    int kept = 0;
+    nb.for_each_candidate(i, [&](int j) {
+      const nrt::Vec<3> d = s.p.r[j] - s.p.r[i];
+      out[kept < last ? kept : last] = j;
+      kept += nrt::dot(d, d) < reach2 ? 1 : 0;
+    });
+    list.set_count(i, kept);
+  }
+}
+
+TEST(PairList, RecordedByAPassThenCompletedWhenAParticleOverflows) {
+  nrt::State<Case3> s;
+  fill(s, 300, 0, 5u);
+  const auto& nb = s.neighbours();
+  nrt::PairList list;
+  record(s, nb, list, 0.01);
+  EXPECT_TRUE(list.complete());  // sparse: about 2 within 0.1, fits in the first 8 slots
+  expect_list_matches(s, nb, list, 0.01);
+  fill(s, 300, 60, 6u);
+  const auto& nb2 = s.neighbours();
+  const int before = list.slots();
+  record(s, nb2, list, 0.04);
+  ASSERT_FALSE(list.complete());  // the clump overflowed: more slots, recorded again
+  EXPECT_GT(list.slots(), before);
+  list.build(nb2, s.p.r.data(), s.n, 0.04);
+  expect_list_matches(s, nb2, list, 0.04);
+  EXPECT_TRUE(list.complete());
+}
+
+TEST(PairLanes, EveryOtherParticleOnceInItsLane) {
+  for (const int n : {1, 2, 7, 8, 9, 16, 17, 40}) {
+    for (int i = 0; i < n; ++i) {
+      std::vector<int> seen(n, 0);
+      std::vector<int> lane(n, -1);
+      nrt::for_each_other(i, n, [&](const int j, const int l) {
+        ++seen[j];
+        lane[j] = l;
+      });
+      for (int j = 0; j < n; ++j) {
+        EXPECT_EQ(seen[j], j == i ? 0 : 1) << "n " << n << " i " << i << " j " << j;
+        if (j == i) continue;
+        const int first = j < i ? 0 : i + 1;  // each half starts at lane 0
+        EXPECT_EQ(lane[j], (j - first) % nrt::pair_lanes);
+      }
+    }
+  }
+}
+
+TEST(PairLanes, TotalIsAFixedTreeOverTheLanes) {
+  // Values whose sum depends on the order: the expected tree gives its own bits.
+  alignas(64) nrt::Lanes<nrt::Vec<2>> acc = {};
+  const double x[8] = {1e16, 1.0, -1e16, 1.0, 3.0, 1e-3, -3.0, 7.0};
+  for (int l = 0; l < 8; ++l) nrt::lane_add(acc, l, nrt::Vec<2>{x[l], 2.0 * x[l]});
+  const nrt::Vec<2> t = nrt::lane_total<nrt::Vec<2>>(acc);
+  const double tree = ((x[0] + x[1]) + (x[2] + x[3])) + ((x[4] + x[5]) + (x[6] + x[7]));
+  EXPECT_EQ(t[0], tree);
+  EXPECT_EQ(t[1], 2.0 * tree);  // exact: doubling commutes with every rounding here
+  alignas(64) nrt::Lanes<double> one = {};
+  nrt::lane_add(one, 3, 2.5);
+  nrt::lane_add(one, 3, 0.25);
+  EXPECT_EQ(nrt::lane_total<double>(one), 2.75);
+  alignas(64) nrt::Lanes<nrt::Mat<2>> m = {};
+  nrt::Mat<2> a{};
+  a(0, 1) = 4.0;
+  a(1, 0) = -1.0;
+  nrt::lane_add(m, 5, a);
+  nrt::lane_add(m, 0, a);
+  const nrt::Mat<2> mt = nrt::lane_total<nrt::Mat<2>>(m);
+  EXPECT_EQ(mt(0, 1), 8.0);
+  EXPECT_EQ(mt(1, 0), -2.0);
+  EXPECT_EQ(mt(0, 0), 0.0);
+}
+
+TEST(PairLanes, SoaPositionsCopyEveryAxis) {
+  std::vector<nrt::Vec<3>> r = {{1, 2, 3}, {4, 5, 6}, {-1, 0.5, 9}};
+  const nrt::SoaPositions<3> x(r.data(), 3);
+  for (int j = 0; j < 3; ++j) EXPECT_EQ(x.at(j), r[j]);
+}
+
+}  // namespace
