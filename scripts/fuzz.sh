@@ -1,30 +1,38 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and fuzzes each for a while.
-#   scripts/fuzz.sh [--seconds N] [--target T] [--jobs J] [--build DIR] [--max-len BYTES] [--with-h5]
-# T is one of ntl, xml, points, snapshot (default: all). N is per target (default 60; CI uses
-# --seconds 45 for about three minutes in all). The corpus grows in DIR/corpus/T (seeded from
-# the tree by fuzz_seeds each run); crashes, hangs and sanitizer reports land in DIR/artifacts/T
-# and make the script exit 1. Copy each into tests/fuzz/regressions/T/ once it is fixed.
-# fuzz_snapshot reads every input as VTK unless --with-h5: libhdf5 1.10 itself crashes on some
-# corrupted .h5 files (tests/fuzz/known_crashes/), which would stop the run at once.
+#   scripts/fuzz.sh [--seconds N] [--target "T ..."] [--jobs J] [--parallel P] [--build DIR]
+#                   [--max-len BYTES] [--no-h5]
+# T is one of ntl, xml, points, snapshot (default: all). N is per target (default 60). P targets
+# run at once (default 1; CI runs 2 on its 2 cores). DIR (default build/fuzz) is configured like the
+# `ci-asan` preset (clang, ASan + UBSan + -fsanitize=fuzzer-no-link, NAUT_FUZZ=ON) unless it is
+# already a NAUT_FUZZ=ON tree, which is reused as it is (CI passes build/ci-asan). The corpus grows
+# in DIR/corpus/T (seeded from the tree by fuzz_seeds each run); crashes, hangs and sanitizer
+# reports land in DIR/artifacts/T and make the script exit 1. Copy each into
+# tests/fuzz/regressions/T/ once it is fixed.
+# fuzz_snapshot reads odd-first-byte inputs as .h5; read_snapshot checks each .h5 in a forked
+# child (libhdf5 1.10 crashes on some corrupted files), which costs a fork per .h5 input: --no-h5
+# reads every input as VTK instead.
 # Long run (docs/reliability.md): scripts/fuzz.sh --seconds 3600
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 seconds=60
 targets="ntl xml points snapshot"
 jobs=2
+parallel=1
 max_len=16384
-with_h5=0
+no_h5=0
 build="$root/build/fuzz"
 while [ $# -gt 0 ]; do
   case "$1" in
     --seconds) seconds=$2; shift 2 ;;
     --target) targets=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
+    --parallel) parallel=$2; shift 2 ;;
     --max-len) max_len=$2; shift 2 ;;
-    --with-h5) with_h5=1; shift ;;
+    --no-h5) no_h5=1; shift ;;
+    --with-h5) shift ;;  # the default now
     --build) build=$2; shift 2 ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown option '$1'" >&2; exit 1 ;;
   esac
 done
@@ -34,44 +42,62 @@ for t in $targets; do
   case "$t" in ntl|xml|points|snapshot) ;; *) echo "fuzz.sh: unknown target '$t'" >&2; exit 1 ;; esac
 done
 
-# ANTLR 4.9's misc/InterpreterDataReader.h does not compile with clang (a const member makes
-# dfa::Vocabulary's default constructor deleted); nothing here uses it, so a shadow copy of
-# antlr4-runtime.h without that one include comes first on the include path (-I before -isystem).
-shadow="$build/antlr4-shadow"
-mkdir -p "$shadow"
-grep -v 'misc/InterpreterDataReader.h' /usr/include/antlr4-runtime/antlr4-runtime.h >"$shadow/antlr4-runtime.h"
-san="-I$shadow -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g -O1"
-cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
-  -DCMAKE_C_FLAGS="$san" -DCMAKE_CXX_FLAGS="$san" -DNAUT_FUZZ=ON >/dev/null
+# The ANTLR header shadow clang needs is made by tests/fuzz/CMakeLists.txt (NAUT_FUZZ=ON).
+if ! grep -q '^NAUT_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
+  cmake --preset ci-asan -S "$root" -B "$build" >/dev/null
+fi
 bins=""
 for t in $targets; do bins="$bins fuzz_$t"; done
 ninja -C "$build" -j "$jobs" fuzz_seeds $bins
 
-[ "$with_h5" = 1 ] || export NAUT_FUZZ_NO_H5=1
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+[ "$no_h5" = 1 ] && export NAUT_FUZZ_NO_H5=1
+# A 1 GiB main-thread stack: the ntl and xml targets then parse on the fuzzer's own thread instead
+# of handing every input to a big-stack worker thread (tests/fuzz/fuzz_common.hpp).
+ulimit -s 1048576 2>/dev/null || true
+# A 64 MiB quarantine (default 256): freed memory is reused sooner, a third less CPU per input.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:quarantine_size_mb=64}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp}
 seeds="$build/seeds"
 rm -rf "$seeds"
 "$build/bin/fuzz_seeds" "$seeds"
+
+# One target: libFuzzer on the persistent corpus + the seeds + the regression inputs.
+fuzz_one() {
+  local t=$1
+  mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
+  "$build/bin/fuzz_$t" "$build/corpus/$t" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
+    -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
+}
+
+declare -A pid_of rc_of
+running=0
+for t in $targets; do
+  if [ "$running" -ge "$parallel" ]; then
+    wait -n || true
+    running=$((running - 1))
+  fi
+  echo "fuzz.sh: fuzzing $t for ${seconds}s (log: $build/fuzz_$t.log)"
+  fuzz_one "$t" &
+  pid_of[$t]=$!
+  running=$((running + 1))
+done
+for t in $targets; do
+  set +e
+  wait "${pid_of[$t]}"
+  rc_of[$t]=$?
+  set -e
+done
+
 status=0
 summary=""
 for t in $targets; do
-  corpus="$build/corpus/$t"
-  artifacts="$build/artifacts/$t"
-  mkdir -p "$corpus" "$artifacts"
   log="$build/fuzz_$t.log"
-  echo "fuzz.sh: fuzzing $t for ${seconds}s (log: $log)"
-  set +e
-  "$build/bin/fuzz_$t" "$corpus" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
-    -print_final_stats=1 -artifact_prefix="$artifacts/" >"$log" 2>&1
-  rc=$?
-  set -e
   execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || true)
-  if [ $rc -ne 0 ]; then
+  if [ "${rc_of[$t]}" -ne 0 ]; then
     status=1
-    summary="$summary$t: FAILED (exit $rc) after ${execs:-?} executions; see $log and $artifacts\n"
+    summary="$summary$t: FAILED (exit ${rc_of[$t]}) after ${execs:-?} executions; see $log and $build/artifacts/$t\n"
   else
     summary="$summary$t: ${execs:-?} executions in ${seconds}s, no crash, hang or sanitizer report\n"
   fi

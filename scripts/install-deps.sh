@@ -7,6 +7,7 @@ packages=(
   antlr4 libantlr4-runtime-dev uuid-dev default-jre-headless
   libfmt-dev libeigen3-dev libhdf5-dev libpugixml-dev libcli11-dev
   libgtest-dev libgmock-dev cmake ninja-build pkg-config g++ clang clang-format
+  libclang-rt-14-dev libomp-dev
   python3-numpy python3-vtk9 python3-h5py python3-matplotlib
 )
 if [[ "${NAUTICLE_WITH_MPI:-0}" == 1 ]]; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # README command 2: install what is needed, build, and run the whole test suite with CTest.
 #   bash scripts/test.sh              release build (warnings as errors) + format check + all tests
-#   NAUT_ASAN=1 bash scripts/test.sh  also the suite once more under ASan + UBSan (CI does this)
+#   NAUT_ASAN=1 bash scripts/test.sh  also the unit/golden tests under clang ASan + UBSan and a short
+#                                     fuzz run of the libFuzzer targets (CI does this)
 #   NAUT_MPI=1 bash scripts/test.sh   also the MPI layer (installs Open MPI and parallel HDF5; CI does this)
 #   NAUT_LABELS=unit bash scripts/test.sh   only tests with that CTest label (unit|golden|e2e|slow)
 set -euo pipefail
@@ -19,12 +20,21 @@ cmake --build --preset ci -j "$jobs"
 ctest --preset ci -j "$jobs" "${labels[@]}"
 
 if [[ "${NAUT_ASAN:-0}" == 1 ]]; then
+  # clang with ASan + UBSan, the whole tree also instrumented for libFuzzer (a tree left by the
+  # old gcc preset is started afresh).
+  if [[ -f build/ci-asan/CMakeCache.txt ]] && ! grep -q '^NAUT_FUZZ:BOOL=ON' build/ci-asan/CMakeCache.txt; then
+    rm -rf build/ci-asan
+  fi
   cmake --preset ci-asan >/dev/null
   cmake --build --preset ci-asan -j "$jobs"
   # The sanitizer pass covers the compiler and runtime tests; e2e cases are compiled
   # by nautc itself and are checked under the release build.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --preset ci-asan -j "$jobs" -L "unit|golden"
+  # A short fuzz run in the same tree: the four libFuzzer targets, NAUT_FUZZ_SECONDS each (default
+  # 30), two at a time: about 75 s (docs/reliability.md has the CI budget).
+  bash scripts/fuzz.sh --build build/ci-asan --seconds "${NAUT_FUZZ_SECONDS:-30}" \
+    --jobs "$jobs" --parallel "$jobs"
 fi
 
 if [[ "${NAUT_MPI:-0}" == 1 ]]; then

@@ -423,8 +423,7 @@ bool read_dataset(hid_t group, const std::string& name, hid_t mem_type, std::vec
 
 class H5Reader {
  public:
-  H5Reader(const std::string& path, hid_t group, std::string where)
-      : path_(path), group_(group), where_(std::move(where)) {}
+  H5Reader(hid_t group, std::string where) : group_(group), where_(std::move(where)) {}
   std::optional<Error> run(Snapshot& s);
 
  private:
@@ -437,7 +436,6 @@ class H5Reader {
         return fail(fmt::format("non-finite value in '{}' at index {}", name, k));
     return std::nullopt;
   }
-  const std::string& path_;
   hid_t group_;
   std::string where_;
 };
@@ -555,7 +553,7 @@ std::variant<Snapshot, Error> read_h5(const std::string& path, const std::string
                     "writing it)",
                     path, name)};
   Snapshot s;
-  if (auto e = H5Reader(path, group.get(), path + ":" + name).run(s)) return *e;
+  if (auto e = H5Reader(group.get(), path + ":" + name).run(s)) return *e;
   return s;
 }
 

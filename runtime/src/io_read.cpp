@@ -1,5 +1,13 @@
-// read_snapshot (dispatch on the file type) and read_points (whitespace-separated point files).
+// read_snapshot (dispatch on the file type; .h5 checked in a child process first) and read_points
+// (whitespace-separated point files).
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
+#include <csignal>
 
 #include <fmt/format.h>
 
@@ -53,6 +61,58 @@ std::optional<std::string> point_line(std::string_view line, int dim, std::size_
   return std::nullopt;
 }
 
+const char* signal_text(int sig) {
+  switch (sig) {
+    case SIGSEGV:
+      return "segmentation fault";
+    case SIGBUS:
+      return "bus error";
+    case SIGFPE:
+      return "floating-point exception";
+    case SIGILL:
+      return "illegal instruction";
+    default:
+      return nullptr;
+  }
+}
+
+/// libhdf5 1.10 itself crashes on some corrupted files (tests/fuzz/known_crashes/). So the whole
+/// read (every attribute and dataset, and the close) runs first in a forked child with the
+/// default action for crash signals, no core file and stderr on /dev/null; nullopt if the child
+/// finished (the file read, or a clean Error the real read will give again), else an Error saying
+/// how it died. Without fork() (EAGAIN) the file is read in this process as before.
+std::optional<Error> check_h5_in_child(const std::string& path, const std::string& group) {
+  const pid_t pid = fork();
+  if (pid < 0) return std::nullopt;
+  if (pid == 0) {
+    const rlimit no_core{0, 0};  // a crash here must not leave a core file behind
+    setrlimit(RLIMIT_CORE, &no_core);
+    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+    const int null = open("/dev/null", O_WRONLY);
+    if (null >= 0) dup2(null, STDERR_FILENO);
+    const auto got = detail::read_h5(path, group);
+    _exit(std::holds_alternative<Snapshot>(got) ? 0 : 3);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return std::nullopt;
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3))
+    return std::nullopt;
+  const std::string head = fmt::format("{} is not a readable restart file", path);
+  if (WIFSIGNALED(status) && signal_text(WTERMSIG(status)))
+    return Error{fmt::format("{} (the HDF5 library crashed reading it: {})", head,
+                             signal_text(WTERMSIG(status)))};
+  return Error{fmt::format("{} (reading it in a child process ended with {} {})", head,
+                           WIFSIGNALED(status) ? "signal" : "exit status",
+                           WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status))};
+}
+
+std::variant<Snapshot, Error> read_h5_checked(const std::string& path, const std::string& group) {
+  if (auto e = detail::check_readable(path)) return *e;
+  if (auto e = check_h5_in_child(path, group)) return *e;
+  return detail::read_h5(path, group);
+}
+
 }  // namespace
 
 std::variant<Points, Error> read_points(const std::string& path, int dim) {
@@ -81,12 +141,12 @@ std::variant<Points, Error> read_points(const std::string& path, int dim) {
 std::variant<Snapshot, Error> read_snapshot(const std::string& path) {
   const auto colon = path.rfind(':');
   if (colon != std::string::npos && ends_with_h5(std::string_view(path).substr(0, colon)))
-    return detail::read_h5(path.substr(0, colon), path.substr(colon + 1));
-  if (ends_with_h5(path)) return detail::read_h5(path, "");
+    return read_h5_checked(path.substr(0, colon), path.substr(colon + 1));
+  if (ends_with_h5(path)) return read_h5_checked(path, "");
   auto file = detail::read_whole_file(path);
   if (auto* e = std::get_if<Error>(&file)) return *e;
   const std::string& bytes = std::get<std::string>(file);
-  if (bytes.starts_with("\x89HDF\r\n")) return detail::read_h5(path, "");
+  if (bytes.starts_with("\x89HDF\r\n")) return read_h5_checked(path, "");
   return detail::read_vtk(path, bytes);
 }
 

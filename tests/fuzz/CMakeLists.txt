@@ -15,7 +15,9 @@ set(fuzz_snapshot_deps nrt)
 set(fuzz_targets ntl xml points snapshot)
 
 function(naut_fuzz_common target)
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # runtime/src: fuzz_snapshot reads .h5 in-process through io_detail.hpp's read_h5 on request.
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+                                               ${PROJECT_SOURCE_DIR}/runtime/src)
   target_compile_definitions(${target} PRIVATE NAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                                NAUT_FUZZ_CASE_DIR="${fuzz_case_dir}")
   naut_warnings(${target})
@@ -42,6 +44,20 @@ if(NAUT_FUZZ)
     message(WARNING "NAUT_FUZZ=ON without -fsanitize=fuzzer-no-link in CMAKE_CXX_FLAGS: only the "
                     "fuzz entry points are instrumented (use scripts/fuzz.sh)")
   endif()
+  # ANTLR 4.9's misc/InterpreterDataReader.h does not compile with clang 14 (a const member
+  # deletes dfa::Vocabulary's default constructor); nothing here uses it, so a copy of
+  # antlr4-runtime.h without that one include comes first for every target that uses ANTLR
+  # (a plain -I is searched before the runtime's -isystem directory).
+  set(antlr_shadow ${CMAKE_BINARY_DIR}/antlr4-shadow)
+  file(READ ${ANTLR4_INCLUDE_DIR}/antlr4-runtime.h antlr_umbrella)
+  string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" antlr_umbrella "${antlr_umbrella}")
+  if(EXISTS ${antlr_shadow}/antlr4-runtime.h)
+    file(READ ${antlr_shadow}/antlr4-runtime.h antlr_shadow_old)
+  endif()
+  if(NOT antlr_shadow_old STREQUAL antlr_umbrella)  # rewritten only on change: no rebuild
+    file(WRITE ${antlr_shadow}/antlr4-runtime.h "${antlr_umbrella}")
+  endif()
+  target_include_directories(naut_antlr4 BEFORE INTERFACE ${antlr_shadow})
   foreach(t ${fuzz_targets})
     add_executable(fuzz_${t} fuzz_${t}.cpp)
     target_link_libraries(fuzz_${t} PRIVATE ${fuzz_${t}_deps})

@@ -15,9 +15,25 @@
 
 namespace naut::fuzz {
 
-/// Runs `fn` on a worker thread with a 256 MiB stack and waits for it. The worker is created
-/// once and reused (creating a thread with a big stack for every input halves the fuzzing speed).
+/// The calling thread's stack size in bytes (0 if unknown), looked up once per thread.
+inline std::size_t this_thread_stack() {
+  thread_local const std::size_t size = [] {
+    std::size_t bytes = 0;
+    pthread_attr_t attr;
+    if (pthread_getattr_np(pthread_self(), &attr) != 0) return bytes;
+    if (pthread_attr_getstacksize(&attr, &bytes) != 0) bytes = 0;
+    pthread_attr_destroy(&attr);
+    return bytes;
+  }();
+  return size;
+}
+
+/// Runs `fn` on this thread if its stack has 256 MiB already (scripts/fuzz.sh raises `ulimit -s`:
+/// a hand-over to another thread costs a scheduler wake-up per input on a loaded machine), else on
+/// a worker thread with a 256 MiB stack, created once and reused (creating a thread with a big
+/// stack for every input halves the fuzzing speed), and waits for it.
 inline void with_big_stack(const std::function<void()>& fn) {
+  if (this_thread_stack() >= (std::size_t{256} << 20)) return fn();
   struct Worker {
     std::mutex m;
     std::condition_variable cv;

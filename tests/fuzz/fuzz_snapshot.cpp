@@ -1,7 +1,11 @@
 // libFuzzer target: the restart-file readers (nrt::io::read_snapshot) for legacy VTK (ASCII and
 // binary) and HDF5. The first byte picks the kind (even: .vtk, odd: .h5); the rest is the file.
-// With NAUT_FUZZ_NO_H5=1 every input is read as .vtk: libhdf5 1.10 itself crashes on some
-// corrupted files (tests/fuzz/known_crashes/), which would stop a long run of the VTK reader.
+// read_snapshot reads an .h5 in a forked child first (libhdf5 1.10 itself crashes on some
+// corrupted files, tests/fuzz/known_crashes/): a child killed by SIGSEGV/SIGBUS/SIGFPE/SIGILL is
+// the library's crash and a clean Error; a child that ended another way (an abort: a sanitizer
+// report or an assert in our reader, or a non-zero exit) is a finding here. The child's stderr is
+// discarded: reproduce with NAUT_FUZZ_H5_DIRECT=1, which reads the .h5 in this process.
+// With NAUT_FUZZ_NO_H5=1 every input is read as .vtk (no fork per input: faster).
 // A snapshot that reads must be self-consistent (sizes match n and the dimension).
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +15,7 @@
 #include <variant>
 
 #include "fuzz_common.hpp"
+#include "io_detail.hpp"
 #include "nrt/io.hpp"
 
 namespace {
@@ -33,11 +38,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (no_h5 && size >= 5 && std::memcmp(data + 1, "\x89HDF", 4) == 0) return -1;
   const std::string& path = data[0] % 2 == 0 || no_h5 ? vtk : h5;
   if (!naut::fuzz::write_bytes(path, data + 1, size - 1)) return 0;
-  auto got = nrt::io::read_snapshot(path);
+  static const bool direct = std::getenv("NAUT_FUZZ_H5_DIRECT") != nullptr;
+  auto got =
+      direct && path == h5 ? nrt::io::detail::read_h5(path, "") : nrt::io::read_snapshot(path);
   if (auto* s = std::get_if<nrt::io::Snapshot>(&got)) {
     if (!consistent(*s)) __builtin_trap();
-  } else if (std::get<nrt::io::Error>(got).message.empty()) {
-    __builtin_trap();
+    return 0;
   }
+  // The message starts with our path, so the input cannot forge this prefix (it can, and did,
+  // put the words elsewhere in a VTK reader's message).
+  static const std::string ours = h5 + " is not a readable restart file (reading it in a child";
+  static const std::string ours_vtk =
+      vtk + " is not a readable restart file (reading it in a child";
+  const std::string& message = std::get<nrt::io::Error>(got).message;
+  if (message.empty() || message.starts_with(ours) || message.starts_with(ours_vtk))
+    __builtin_trap();
   return 0;
 }

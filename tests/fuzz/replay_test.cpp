@@ -1,14 +1,19 @@
 // Replays every input in tests/fuzz/regressions/<target>/ (the crashes, hangs and sanitizer
 // reports the fuzzers found, kept after the fix) and a sample of the seed inputs through the same
-// entry points the libFuzzer targets use, in the ordinary build. Each must return normally.
+// entry points the libFuzzer targets use, in the ordinary build. Each must return normally. The
+// .h5 files that crash libhdf5 itself (known_crashes/) must be a clean Error of read_snapshot.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
+
+#include "nrt/io.hpp"
 
 extern "C" int naut_fuzz_ntl(const std::uint8_t* data, std::size_t size);
 extern "C" int naut_fuzz_xml(const std::uint8_t* data, std::size_t size);
@@ -71,6 +76,50 @@ TEST(FuzzRegressions, ExamplesGoThroughTheFrontEnd) {
     }
   }
   EXPECT_GT(n, 5);
+}
+
+// Each known crash (first byte: the fuzz target's selector, then the .h5) read as a restart file
+// gives an Error naming the file. libhdf5 crashes on them under ASan's allocator (where they were
+// found), and there the child process that checks the file must report the library's crash; with
+// the ordinary allocator the same files happen to give clean HDF5 errors.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool asan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool asan = true;
+#else
+constexpr bool asan = false;
+#endif
+#else
+constexpr bool asan = false;
+#endif
+
+TEST(FuzzKnownCrashes, CorruptHdf5FilesAreCleanErrors) {
+  const fs::path dir = fs::path(NAUT_SOURCE_DIR) / "tests" / "fuzz" / "known_crashes";
+  const fs::path h5 =
+      fs::temp_directory_path() / ("naut-known-crash-" + std::to_string(getpid()) + ".h5");
+  const std::string crashed = h5.string() +
+                              " is not a readable restart file (the HDF5 library crashed reading "
+                              "it: segmentation fault)";
+  int n = 0, crashes = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() != ".bin") continue;
+    SCOPED_TRACE(e.path().string());
+    const std::string bytes = slurp(e.path());
+    ASSERT_GT(bytes.size(), 1u);
+    std::ofstream(h5, std::ios::binary) << bytes.substr(1);
+    const auto got = nrt::io::read_snapshot(h5.string());
+    ASSERT_TRUE(std::holds_alternative<nrt::io::Error>(got));
+    const std::string& message = std::get<nrt::io::Error>(got).message;
+    EXPECT_EQ(message.rfind(h5.string(), 0), 0u) << message;
+    crashes += message == crashed;
+    ++n;
+  }
+  fs::remove(h5);
+  EXPECT_EQ(n, 2);
+  if (asan) {
+    EXPECT_GE(crashes, 1) << "no known crash crashed libhdf5 in the child under ASan";
+  }
 }
 
 }  // namespace

@@ -307,7 +307,20 @@ TEST_F(Executable, BadRestartFilesAreRejectedWithTheirPlace) {
              {"--quiet", "--out", "o", "--restart", "text.h5"});
   expect_row({"no such group", "", "step_000099", "step_000099"},
              {"--quiet", "--out", "o", "--restart", "goodh/probe.h5:step_000099"});
-  EXPECT_EQ(rows.size() + 4, 14u);
+  // Corrupted .h5 files on which libhdf5 1.10 itself crashes under ASan (found by fuzz_snapshot;
+  // the first byte of a fuzz input selects the reader): the restart reads them in a child process
+  // first, so the probe says "bad.h5 is not a readable restart file (the HDF5 library crashed
+  // ...)" where HDF5 crashes, and gives HDF5's clean error where it does not (this build).
+  const fs::path crashes = fs::path(RELY_CASES) / ".." / ".." / "fuzz" / "known_crashes";
+  int h5_rows = 0;
+  for (const char* name : {"hdf5-H5A__close-segv.bin", "hdf5-H5F_try_close-segv.bin"}) {
+    ASSERT_TRUE(fs::is_regular_file(crashes / name)) << crashes / name;
+    write(dir_ / "bad.h5", slurp(crashes / name).substr(1));
+    expect_row({name, "", "error: --restart: bad.h5", "bad.h5"},
+               {"--quiet", "--out", "o", "--restart", "bad.h5"});
+    ++h5_rows;
+  }
+  EXPECT_EQ(rows.size() + 4 + h5_rows, 16u);
 }
 
 TEST_F(Executable, BadArgumentsAreRejectedNamingTheOption) {
