@@ -29,9 +29,12 @@ fi
 
 if [[ "${NAUT_MPI:-0}" == 1 ]]; then
   # The MPI layer (runtime/mpi, tests/mpi) against Open MPI and parallel HDF5, in its own build
-  # tree: only its targets and the runtime they need are built; ranks 1, 2 and 4.
-  cmake --preset ci-mpi >/dev/null
+  # tree: only its targets and what they need are built (for test_mpi_nautc the MPI flavour
+  # lib/mpi/{libnrt,libnrt_mpi}.a; its nautc is the ci tree's, built above from the same source);
+  # ranks 1, 2 and 4.
+  cmake --preset ci-mpi -DNAUT_MPI_TEST_NAUTC="$PWD/build/ci/bin/nautc" >/dev/null
   cmake --build --preset ci-mpi -j "$jobs" --target \
-    test_mpi_unit test_mpi_case test_mpi_run mpi_fatal_probe mpi_hand_case mpi_hand_case_serial
+    test_mpi_unit test_mpi_case test_mpi_run mpi_fatal_probe mpi_hand_case mpi_hand_case_serial \
+    test_mpi_nautc
   ctest --preset ci-mpi -L mpi
 fi

@@ -179,11 +179,11 @@ void emit_case_struct(Gen& g) {
   g.w.blank();
   emit_globals(g);
   g.w.blank();
-  g.w.line("static void init(nrt::State<Case>& s);");
+  g.w.line("static void init(nrt::CaseState<Case>& s);");
   g.w.line(fmt::format("static nrt::CaseInfo<{}> info(const Globals& G);", g.p.dimensions));
-  g.w.line("static void create(nrt::State<Case>& s);");
-  g.w.line("static nrt::Status step(nrt::State<Case>& s);");
-  g.w.line("static double output_interval(const nrt::State<Case>& s);");
+  g.w.line("static void create(nrt::CaseState<Case>& s);");
+  g.w.line("static nrt::Status step(nrt::CaseState<Case>& s);");
+  g.w.line("static double output_interval(const nrt::CaseState<Case>& s);");
   g.w.close("};");
 }
 
@@ -192,7 +192,7 @@ void emit_case_struct(Gen& g) {
 void emit_init(Gen& g) {
   g.w.blank();
   g.w.line("// Params (--set overrides them) and the vars' initial values, in declaration order.");
-  g.w.open("void Case::init(nrt::State<Case>& s) {");
+  g.w.open("void Case::init(nrt::CaseState<Case>& s) {");
   g.w.line("auto& G = s.g;");
   for (int s = 0; s < static_cast<int>(g.p.symbols.size()); ++s) {
     const auto& sym = g.p.symbols[s];
@@ -297,7 +297,7 @@ std::string generate_cpp(const lower::LoopProgram& program, const SourceManager&
   g.w.blank();
   g.w.line("}  // namespace");
   g.w.blank();
-  g.w.line("int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }");
+  g.w.line("int main(int argc, char** argv) { return nrt::run_case<Case>(argc, argv); }");
   return g.w.take();
 }
 

@@ -6,13 +6,14 @@
 /// case's files (for `#line`).
 /// Guarantees: the text is deterministic and clang-format-like readable, in one fixed skeleton:
 /// banner, includes, constants, the Case struct (Fields as structure of arrays, Globals, info,
-/// create, step, output_interval) and `main` calling `nrt::run<Case>`. Every name from the case
-/// is prefixed (`f_` field, `g_` var/param, `c_` const, `l_` let, `h_` history) so it cannot
+/// create, step, output_interval) and `main` calling `nrt::run_case<Case>`. Every name from the
+/// case is prefixed (`f_` field, `g_` var/param, `c_` const, `l_` let, `h_` history) so it cannot
 /// collide with C++ or the runtime; every string from the case is an escaped C++ literal. Hot
 /// loops make no virtual calls, std::function calls or heap allocations. Each equation's written
 /// values are checked for NaN/Inf (a mask OR-ed in the loop); a failure names the equation,
 /// field and particle. With `line_directives`, a `#line N "FILE"` precedes each equation's code.
 #include <string>
+#include <vector>
 
 #include "diag/source.hpp"
 #include "lower/ir.hpp"
@@ -25,6 +26,15 @@ struct CodegenOptions {
   std::string source_dir = ".";    ///< base of the case's relative file paths at run time
   bool line_directives = true;
 };
+
+/// One reason the case cannot run on MPI ranks (nautc --mpi reports each as an error at `range`).
+struct MpiProblem {
+  SourceRange range;
+  std::string message;
+};
+/// Empty when the generated code runs on MPI ranks (compiled with -DNRT_MPI): every `within all`
+/// sum reads at j only r and at most one scalar field (a ring pass; see runtime/mpi/README.md).
+std::vector<MpiProblem> mpi_problems(const lower::LoopProgram& program);
 
 std::string generate_cpp(const lower::LoopProgram& program, const SourceManager& sources,
                          const CodegenOptions& opts);

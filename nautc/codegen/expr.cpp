@@ -119,6 +119,10 @@ std::string ExprEmitter::particle_value(int s, const char* index, const ExprCont
     auto it = ctx.current->find(s);
     if (it != ctx.current->end()) return it->second;
   }
+  if (index[0] == 'j' && ctx.at_j) {
+    auto it = ctx.at_j->find(s);
+    if (it != ctx.at_j->end()) return it->second + "[j]";
+  }
   const std::string& n = p_.symbols[s].name;
   const std::string a = field_array(s) + "[" + index + "]";
   if (p_.symbols[s].kind == SymbolKind::builtin && (n == "id" || n == "gid"))
@@ -393,7 +397,7 @@ std::string ExprEmitter::reduction_call(const Call& c, const ExprContext& ctx) c
   ExprContext inner;
   inner.where = Where::particle;
   inner.user_dt = ctx.user_dt;
-  return fmt::format("nrt::reduce_{}(s.n, [&](int i) {{ return {}; }})", builtin_name(c),
+  return fmt::format("s.reduce_{}(s.n, [&](int i) {{ return {}; }})", builtin_name(c),
                      emit(*c.args.at(0), inner));
 }
 

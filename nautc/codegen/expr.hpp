@@ -29,6 +29,9 @@ struct ExprContext {
   /// Field symbol → C++ lvalue of its current value at i when it is not `P.f_x[i]` (a buffered
   /// write earlier in the same loop).
   const std::map<int, std::string>* current = nullptr;
+  /// Per-particle symbol → the C++ array holding its values at j when it is not `P.f_x` (the
+  /// MPI ring pass reads r and one scalar from the block of another rank: `b.r`, `b.m`).
+  const std::map<int, std::string>* at_j = nullptr;
   bool user_dt = false;            ///< `dt` reads the user's dt (G.dt), not this step's (s.dt)
   bool inline_reductions = false;  ///< reductions not hoisted by lowering are computed in place
   bool setup = false;              ///< in Case::init: params read through s.param

@@ -31,7 +31,17 @@ struct Gen {
   bool has_scratch() const;
 };
 
-/// Writes `nrt::Status Case::step(nrt::State<Case>& s) { … }` (step.cpp).
+/// How an all-pairs loop runs on MPI ranks (mpi.cpp): a ring pass of r and at most one scalar
+/// field read at j (`scalar`, -1: none). Not `ok` (with `why`, located at `at`): not supported.
+struct RingPlan {
+  bool ok = false;
+  int scalar = -1;
+  std::string why;
+  SourceRange at;
+};
+RingPlan ring_plan(const lower::LoopProgram& lp, const lower::Loop& loop);
+
+/// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.
 void emit_scratch(Gen& g);

@@ -76,7 +76,7 @@ void emit_radius_checks(Gen& g) {
     std::string radius = g.ex.emit(*inst.within, c);
     if (per_particle)  // the largest radius of a particle with itself: R[i] + R[j] at j = i
       radius = fmt::format(
-          "nrt::reduce_max(s.n, [&](int i) {{ const int j = i; (void)j; return {}; }})", radius);
+          "s.reduce_max(s.n, [&](int i) {{ const int j = i; (void)j; return {}; }})", radius);
     std::string name = inst.call ? inst.call->callee : std::string("pair");
     g.w.open("{");
     g.w.line("const double radius = " + radius + ";");
@@ -97,7 +97,7 @@ void emit_radius_checks(Gen& g) {
 void emit_create(Gen& g) {
   g.w.blank();
   g.w.line("// Particle sets in order, then every field's initial value (declaration order).");
-  g.w.open("void Case::create(nrt::State<Case>& s) {");
+  g.w.open("void Case::create(nrt::CaseState<Case>& s) {");
   g.w.line("auto& P = s.p;");
   g.w.line("auto& G = s.g;");
   g.w.line("(void)P;");
@@ -126,7 +126,7 @@ void emit_create(Gen& g) {
 void emit_output_interval(Gen& g) {
   g.w.blank();
   g.w.line("// Re-evaluated after every output.");
-  g.w.open("double Case::output_interval(const nrt::State<Case>& s) {");
+  g.w.open("double Case::output_interval(const nrt::CaseState<Case>& s) {");
   g.w.line("const auto& P = s.p;");
   g.w.line("const auto& G = s.g;");
   g.w.line("(void)P;");

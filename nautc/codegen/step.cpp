@@ -63,24 +63,92 @@ class LoopWriter {
  public:
   LoopWriter(Gen& g, const Loop& loop, int number) : g_(g), loop_(loop), number_(number) {}
 
+  /// An all-pairs loop is written twice: under `#if NRT_FLAVOUR_MPI` as a ring pass over the
+  /// ranks' blocks (or an #error when ring_plan says it cannot be), else as the serial loop.
   void write() {
+    if (loop_.kind != LoopKind::all_pairs) return write_loop();
+    const RingPlan plan = ring_plan(g_.lp, loop_);
+    g_.w.blank();
+    g_.w.directive("#if NRT_FLAVOUR_MPI");
+    if (plan.ok) {
+      ring_ = true;
+      scalar_ = plan.scalar;
+      write_loop();
+      ring_ = false;
+      g_.w.directive("#else");
+    } else {
+      g_.w.directive(
+          "#error \"a within-all sum of this case cannot run on MPI ranks (see nautc --mpi)\"");
+      g_.w.directive("#endif");
+    }
+    write_loop();
+    if (plan.ok) g_.w.directive("#endif");
+  }
+
+ private:
+  void write_loop() {
     Writer& w = g_.w;
     w.blank();
     w.line(header());
     w.open("{");
     prologue();
+    if (ring_) ring();
     if (!loop_.body.empty())
       w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
     w.directive(pragma());
     w.open("for (int i = 0; i < n; ++i) {");
-    if (!loop_.sums.empty()) sums();
+    if (!loop_.sums.empty()) ring_ ? ring_values() : sums();
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
     w.close();
     epilogue();
     w.close();
   }
 
- private:
+  /// MPI: the ring pass. Every rank's block of r and one scalar visits every rank; each sum
+  /// accumulates its terms per particle in a compensated sum (A<id>), so the result does not
+  /// depend (to the last bit, nearly always) on the order the blocks arrive in. The own block
+  /// holds i itself: `d2 > 0` stands for j != i.
+  void ring() {
+    Writer& w = g_.w;
+    const int d = g_.p.dimensions;
+    for (const auto& sm : loop_.sums)
+      w.line(fmt::format("std::vector<nrt::mpi::Compensated<{}>> A{}(n);",
+                         g_.ex.value_type(sm.type), sm.id));
+    w.line("std::vector<double> mj(n);  // the scalar read at j, sent with r");
+    if (scalar_ >= 0)
+      w.line(fmt::format("for (int i = 0; i < n; ++i) mj[i] = {}[i];", g_.ex.field_array(scalar_)));
+    at_j_map_.clear();
+    at_j_map_[g_.lp.r_symbol] = "b.r";
+    if (scalar_ >= 0) at_j_map_[scalar_] = "b.m";
+    at_j_ = &at_j_map_;
+    w.open(
+        fmt::format("nrt::mpi::ring_pass<{}>(s.comm(), P.r.data(), mj.data(), n, [&](const "
+                    "nrt::mpi::Block<{}>& b) {{",
+                    d, d));
+    w.directive("#pragma omp parallel for schedule(dynamic, 32) if (n > nrt::parallel_min_pair)");
+    w.open("for (int i = 0; i < n; ++i) {");
+    sums();
+    w.close();
+    w.close("});");
+    at_j_ = nullptr;
+  }
+
+  /// MPI: each sum's value at i after the ring pass.
+  void ring_values() {
+    for (const auto& sm : loop_.sums) {
+      g_.w.line(fmt::format("const {} {} = A{}[i].value();", g_.ex.value_type(sm.type),
+                            g_.ex.sum_local(sm.id), sm.id));
+      if (sm.stored)
+        g_.w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(sm.id), g_.ex.sum_local(sm.id)));
+    }
+  }
+
+  /// The statement adding `term` to sum `id` (MPI ring: to its compensated sum).
+  std::string add_to(int id, const std::string& term) const {
+    return ring_ ? fmt::format("{}.add({});", g_.ex.sum_local(id), term)
+                 : fmt::format("{} += {};", g_.ex.sum_local(id), term);
+  }
+
   const ast::PairInstance& inst(const lower::PairSum& s) const {
     return g_.p.pair_instances.at(s.instance);
   }
@@ -172,10 +240,13 @@ class LoopWriter {
   void sums() {
     Writer& w = g_.w;
     bool need_n = false, need_d = loop_.kind == LoopKind::cells;
-    split_ = loop_.kind == LoopKind::all_pairs;
+    split_ = loop_.kind == LoopKind::all_pairs && !ring_;
     for (const auto& s : loop_.sums) {
-      w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
-                         zero_of(g_, s.type)));
+      if (ring_)
+        w.line(fmt::format("auto& {} = A{}[i];", g_.ex.sum_local(s.id), s.id));
+      else
+        w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
+                           zero_of(g_, s.type)));
       need_n = need_n || instance_uses(g_.p, inst(s), "n_ij");
       need_d = need_d || need_n || instance_uses(g_.p, inst(s), "d_ij");
       split_ = split_ && !inst(s).including_self;
@@ -185,6 +256,8 @@ class LoopWriter {
       w.open("for (int o = 0; o < nb.stencil_size(); ++o) {");
       w.line("const int c = ci + nb.stencil(o);");
       w.open("for (int j = nb.cell_begin(c), e = nb.cell_end(c); j < e; ++j) {");
+    } else if (ring_) {
+      w.open("for (std::int64_t j = 0; j < b.count; ++j) {");
     } else if (split_) {
       // j < i, then j > i: a loop body without a branch (it vectorises).
       w.open("for (int half = 0; half < 2; ++half) {");
@@ -192,7 +265,7 @@ class LoopWriter {
     } else {
       w.open("for (int j = 0; j < n; ++j) {");
     }
-    w.line("const V r_ij = P.r[j] - P.r[i];");
+    w.line(ring_ ? "const V r_ij = b.r[j] - P.r[i];" : "const V r_ij = P.r[j] - P.r[i];");
     w.line("const double d2 = nrt::dot(r_ij, r_ij);");
     if (loop_.kind == LoopKind::cells) w.line("if (!(d2 < reach2)) continue;");
     if (need_d) w.line("const double d_ij = std::sqrt(d2);");
@@ -217,7 +290,7 @@ class LoopWriter {
     w.close();
     if (loop_.kind == LoopKind::cells || split_) w.close();
     for (const auto& s : loop_.sums)
-      if (s.stored)
+      if (s.stored && !ring_)
         w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
   }
 
@@ -227,12 +300,13 @@ class LoopWriter {
     std::string cond;
     if (in.within_kind == ast::WithinKind::all) {
       if (split_) return "";  // the loop skips j == i
-      cond = "j != i";
+      cond = ring_ ? "d2 > 0.0" : "j != i";
     } else if (auto it = radius_.find(s.id); it != radius_.end()) {
       cond = "d_ij > 0.0 && d_ij < " + it->second;
     } else {
       ExprContext c;
       c.where = Where::pair;
+      c.at_j = at_j_;
       cond = "d_ij > 0.0 && d_ij < " + g_.ex.emit(*in.within, c);
     }
     if (in.including_self)
@@ -246,17 +320,19 @@ class LoopWriter {
     const auto& in = inst(s);
     ExprContext c;
     c.where = Where::pair;
+    c.at_j = at_j_;
     g_.line_directive(in.sum ? in.sum->range : SourceRange{});
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
     for (const auto& l : in.lets) w.line(let_text(l));
-    w.line(fmt::format("{} += {};", g_.ex.sum_local(s.id), g_.ex.emit_as(*in.sum, s.type, c)));
+    w.line(add_to(s.id, g_.ex.emit_as(*in.sum, s.type, c)));
     w.close();
   }
 
   std::string let_text(const ast::PairInstance::Let& l) const {
     ExprContext c;
     c.where = Where::pair;
+    c.at_j = at_j_;
     const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
     return fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
                        g_.ex.emit_as(*l.value, sym.type, c));
@@ -287,15 +363,15 @@ class LoopWriter {
     std::set<std::string> done;
     ExprContext c;
     c.where = Where::pair;
+    c.at_j = at_j_;
     for (std::size_t m = k; m < end; ++m) {
       const auto& s = loop_.sums[m];
       const auto& in = inst(s);
       g_.line_directive(in.sum ? in.sum->range : SourceRange{});
       for (const auto& l : in.lets)
         if (done.insert(g_.ex.let(l.symbol)).second) w.line(let_text(l));
-      w.line(fmt::format("{} += {};  // {}", g_.ex.sum_local(s.id),
-                         g_.ex.emit_as(*in.sum, s.type, c),
-                         comment_text(in.call ? in.call->callee : "pair")));
+      w.line(add_to(s.id, g_.ex.emit_as(*in.sum, s.type, c)) + "  // " +
+             comment_text(in.call ? in.call->callee : "pair"));
     }
     w.close();
   }
@@ -357,6 +433,7 @@ class LoopWriter {
       if (a.buffered && swapped.insert(a.symbol).second)
         w.line(fmt::format("{}.swap({});", g_.ex.field_array(a.symbol), g_.ex.buffer(a.symbol)));
     if (loop_.body.empty()) return;
+    w.line("bad = s.agree_bad(bad);  // MPI: every rank then makes the same (collective) checks");
     w.open("if (bad != 0u) {");
     for (std::size_t k = 0; k < loop_.body.size(); ++k) {
       const Assign& a = loop_.body[k];
@@ -374,6 +451,10 @@ class LoopWriter {
   std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
   std::map<int, std::string> radius_;   ///< sum id -> the variable holding its radius
   bool split_ = false;  ///< all-pairs loop in two halves around j == i (no j != i test)
+  bool ring_ = false;   ///< writing the MPI ring pass of an all-pairs loop
+  int scalar_ = -1;     ///< the ring: the scalar field sent with r (-1: none)
+  std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
+  const std::map<int, std::string>* at_j_ = nullptr;
 };
 
 void write_global(Gen& g, const lower::GlobalSet& gs) {
@@ -405,7 +486,7 @@ void write_reduce(Gen& g, const lower::Reduce& r) {
   c.where = Where::particle;
   g.w.blank();
   g.line_directive(r.call->callee_range.valid() ? r.call->callee_range : SourceRange{});
-  g.w.line(fmt::format("const {} {} = nrt::reduce_{}(s.n, [&](int i) {{ return {}; }});",
+  g.w.line(fmt::format("const {} {} = s.reduce_{}(s.n, [&](int i) {{ return {}; }});",
                        g.ex.value_type(r.type), g.ex.reduction(r.id), r.op,
                        g.ex.emit(*r.call->args.at(0), c)));
 }
@@ -439,7 +520,7 @@ void emit_scratch(Gen& g) {
 void emit_step(Gen& g) {
   g.w.blank();
   g.w.line("// One time step: the equations in source order.");
-  g.w.open("nrt::Status Case::step(nrt::State<Case>& s) {");
+  g.w.open("nrt::Status Case::step(nrt::CaseState<Case>& s) {");
   g.w.line("auto& P = s.p;");
   g.w.line("auto& G = s.g;");
   g.w.line("(void)P;");

@@ -16,6 +16,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Debian 12's Open MPI and HDF5 (serial and parallel side by side: shared/design/mpi.md).
+constexpr const char* kMpiInclude = "/usr/lib/x86_64-linux-gnu/openmpi/include";
+constexpr const char* kMpiInclude2 = "/usr/lib/x86_64-linux-gnu/openmpi/include/openmpi";
+constexpr const char* kHdf5Serial = "/usr/include/hdf5/serial";
+constexpr const char* kHdf5Parallel = "/usr/include/hdf5/openmpi";
+
 std::vector<std::string> compiler_command() {
   const char* cxx = std::getenv("CXX");
   std::vector<std::string> cmd = split_command(cxx && *cxx ? cxx : "c++");
@@ -32,13 +38,15 @@ std::string file_identity(const std::string& path) {
 }
 
 /// The contents of every runtime header (generated code includes them).
-std::string headers_identity(const Layout& layout) {
+std::string headers_identity(const Layout& layout, bool mpi) {
   std::string all;
-  const std::string dir = layout.runtime_dir + "/nrt";
-  for (const auto& rel : list_files(dir)) {
-    ReadResult r = read_text_file(dir + "/" + rel);
-    all += rel + "\n" + (r.text ? *r.text : r.error) + "\n";
-  }
+  std::vector<std::string> dirs = {layout.runtime_dir + "/nrt"};
+  if (mpi) dirs.push_back(layout.runtime_dir + "/mpi/nrt");
+  for (const auto& dir : dirs)
+    for (const auto& rel : list_files(dir)) {
+      ReadResult r = read_text_file(dir + "/" + rel);
+      all += dir + "/" + rel + "\n" + (r.text ? *r.text : r.error) + "\n";
+    }
   return digest({all});
 }
 
@@ -80,11 +88,21 @@ std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions&
   f.push_back("-fno-math-errno");
   f.push_back("-w");  // generated code is ours: its warnings are not the user's business
   f.push_back("-I" + layout.runtime_dir);
-  for (const char* inc : {"/usr/include/eigen3", "/usr/include/hdf5/serial"}) {
+  if (opts.mpi) {  // Open MPI without its wrapper (mpicxx --showme, minus the C++ bindings)
+    f.insert(f.end(), {"-DNRT_MPI", "-DOMPI_SKIP_MPICXX=1", "-I" + layout.runtime_dir + "/mpi"});
+    for (const char* inc : {kMpiInclude, kMpiInclude2}) f.insert(f.end(), {"-isystem", inc});
+  }
+  // Never both HDF5 flavours in one executable: the MPI runtime is built against parallel HDF5.
+  for (const char* inc : {"/usr/include/eigen3", opts.mpi ? kHdf5Parallel : kHdf5Serial}) {
     f.push_back("-isystem");
     f.push_back(inc);
   }
   return f;
+}
+
+std::vector<std::string> runtime_archives(const Layout& layout, bool mpi) {
+  if (!mpi) return {layout.libnrt};
+  return {layout.mpi_lib_dir + "/libnrt_mpi.a", layout.mpi_lib_dir + "/libnrt.a"};
 }
 
 namespace {
@@ -114,8 +132,14 @@ int compile_in(const std::string& dir, const std::string& source,
     return 3;
   }
   std::vector<std::string> cmd = flags;
-  cmd.insert(cmd.end(), {src, "-o", tmp_exe, layout.libnrt, "-lfmt",
-                         "-L/usr/lib/x86_64-linux-gnu/hdf5/serial", "-lhdf5", "-lm"});
+  cmd.insert(cmd.end(), {src, "-o", tmp_exe});
+  for (const auto& a : runtime_archives(layout, opts.mpi)) cmd.push_back(a);
+  cmd.push_back("-lfmt");
+  if (opts.mpi)
+    cmd.insert(cmd.end(), {"-L/usr/lib/x86_64-linux-gnu/hdf5/openmpi", "-lhdf5",
+                           "-L/usr/lib/x86_64-linux-gnu/openmpi/lib", "-lmpi", "-lm"});
+  else
+    cmd.insert(cmd.end(), {"-L/usr/lib/x86_64-linux-gnu/hdf5/serial", "-lhdf5", "-lm"});
   if (opts.verbose) err << "nautc: cache miss: compiling: " << join(cmd) << "\n";
   const auto start = std::chrono::steady_clock::now();
   RunResult rr = run_program(cmd, log_tmp);
@@ -156,8 +180,10 @@ int build_executable(const std::string& source, const std::string& out_path, con
                      const BuildOptions& opts, std::ostream& err) {
   const std::vector<std::string> flags = compile_flags(layout, opts);
   const std::string version = program_output({flags.front(), "--version"});
-  const std::string key = digest(
-      {source, join(flags), version, file_identity(layout.libnrt), headers_identity(layout)});
+  std::string archives;
+  for (const auto& a : runtime_archives(layout, opts.mpi)) archives += file_identity(a) + ";";
+  const std::string key =
+      digest({source, join(flags), version, archives, headers_identity(layout, opts.mpi)});
   const std::string cached_exe = cache_root() + "/" + key + "/case";
   if (::access(cached_exe.c_str(), X_OK) == 0) {
     if (opts.verbose) err << "nautc: cache hit: " << cached_exe << "\n";

@@ -3,12 +3,12 @@
 ///
 /// Needs: the generated source and the installation layout (runtime headers, libnrt.a).
 /// Guarantees: the compiler is `$CXX`, else `c++`; the cache lives under cache_root() and is keyed
-/// by the source, the flags, the compiler's `--version` text and the identity of libnrt.a and of
-/// the runtime headers, so an unchanged case does not run the compiler again (the cached
-/// executable is copied). Compiler output never reaches the user: a failure is reported as
-/// `nautc: internal compiler error: the generated C++ did not compile; log saved to PATH`
-/// (exit code 3). Returns the process exit code: 0 ok, 1 user error (cannot write the output),
-/// 3 internal error.
+/// by the source, the flags (so --mpi too), the compiler's `--version` text and the identity of
+/// the runtime archives and headers (with --mpi also runtime/mpi's), so an unchanged case does not
+/// run the compiler again (the cached executable is copied). Compiler output never reaches the
+/// user: a failure is reported as `nautc: internal compiler error: the generated C++ did not
+/// compile; log saved to PATH` (exit code 3). Returns the process exit code: 0 ok, 1 user error
+/// (cannot write the output), 3 internal error.
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -23,7 +23,12 @@ struct BuildOptions {
   bool debug = false;     ///< -g (and -O0 unless an --opt was given)
   bool opt_given = false;
   bool verbose = false;  ///< say on stderr whether the cache hit and what ran
+  /// --mpi: the MPI flavour (-DNRT_MPI, runtime/mpi, parallel HDF5, Open MPI, lib/mpi/*.a)
+  bool mpi = false;
 };
+
+/// The libraries a build links, in order (the MPI flavour: lib/mpi/libnrt_mpi.a, lib/mpi/libnrt.a).
+std::vector<std::string> runtime_archives(const Layout& layout, bool mpi);
 
 /// `source` with the optional runtime headers it needs and the code generator does not include:
 /// nrt/linalg.hpp (Eigen) when it calls nrt::eigvals(), inserted before its first runtime

@@ -43,6 +43,25 @@ bool overwrites_input(const std::string& input, const std::string& out, std::ost
   return true;
 }
 
+/// --mpi: an error at every sum that cannot run on MPI ranks; false if there was one.
+bool mpi_capable(FrontEnd& fe) {
+  const std::vector<MpiProblem> problems = mpi_problems(fe.loops);
+  for (const auto& p : problems) fe.diags->error(p.range, p.message);
+  return problems.empty();
+}
+
+/// --mpi: this nautc must have the MPI runtime beside it. Returns 0 or the exit code.
+int check_mpi_runtime(const Layout& layout, std::ostream& err) {
+  for (const auto& a : runtime_archives(layout, true))
+    if (!std::filesystem::exists(a)) {
+      err << "nautc: error: --mpi needs the MPI runtime '" << a
+          << "', which this nautc was installed without (build Nauticle with "
+             "-DNAUT_WITH_MPI=ON: runtime/mpi/README.md)\n";
+      return 1;
+    }
+  return 0;
+}
+
 }  // namespace
 
 int compile_command(const CompileArgs& a, std::ostream& err) {
@@ -53,7 +72,8 @@ int compile_command(const CompileArgs& a, std::ostream& err) {
   fo.lib_dir = layout.lib_dir;
   fo.fusion = a.fusion;
   FrontEnd fe;
-  const bool ok = run_front_end(a.input, fo, fe);
+  bool ok = run_front_end(a.input, fo, fe);
+  if (ok && a.build.mpi) ok = mpi_capable(fe);
   if (report(fe, ok, err) != 0) return 1;
   const std::string source = generate(fe, a);
   if (!a.emit_cpp.empty()) {
@@ -75,6 +95,8 @@ int compile_command(const CompileArgs& a, std::ostream& err) {
   std::string out = a.output;
   if (out.empty() && a.emit_cpp.empty() && a.emit_project.empty()) out = file_stem(a.input);
   if (out.empty()) return 0;
+  if (a.build.mpi)  // --emit-cpp / --emit-project need no MPI runtime; the executable does
+    if (int code = check_mpi_runtime(layout, err); code != 0) return code;
   return build_executable(source, out, layout, a.build, err);
 }
 

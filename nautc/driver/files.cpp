@@ -120,6 +120,8 @@ Layout find_layout() {
   l.runtime_dir = (prefix / "share" / "nauticle" / "runtime").string();
   l.lib_dir = (prefix / "share" / "nauticle" / "lib").string();
   l.libnrt = (prefix / "lib" / "libnrt.a").string();
+  l.mpi_lib_dir = (prefix / "lib" / "mpi").string();
+  if (const char* mpi = std::getenv("NAUTC_MPI_LIB_DIR"); mpi && *mpi) l.mpi_lib_dir = mpi;
   return l;
 }
 

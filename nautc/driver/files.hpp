@@ -32,12 +32,15 @@ std::string make_directories(const std::string& dir);
 std::string digest(const std::vector<std::string_view>& parts);
 
 /// Where nautc's runtime, library and libnrt.a are: `<bin dir>/../share/nauticle/{runtime,lib}`
-/// and `<bin dir>/../lib/libnrt.a`, found from /proc/self/exe.
+/// and `<bin dir>/../lib/libnrt.a` (the MPI flavour: `<bin dir>/../lib/mpi/`, or
+/// `$NAUTC_MPI_LIB_DIR`: an MPI build's lib/mpi beside a nautc of the same source), found from
+/// /proc/self/exe.
 struct Layout {
   std::string bin_dir;
   std::string runtime_dir;  ///< contains nrt/*.hpp, src/*.cpp, CMakeLists.txt
   std::string lib_dir;      ///< the .ntl scheme library
   std::string libnrt;       ///< the runtime archive
+  std::string mpi_lib_dir;  ///< the MPI flavour's libnrt.a (parallel HDF5) and libnrt_mpi.a
 };
 Layout find_layout();
 

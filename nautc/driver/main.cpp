@@ -44,6 +44,7 @@ int run_compile(int argc, char** argv) {
   CLI::App app{
       "nautc: compile a Nauticle case (.ntl) into an OpenMP executable\n\n"
       "  nautc CASE.ntl -o CASE            build the executable\n"
+      "  nautc CASE.ntl -o CASE --mpi      build it for MPI ranks: mpiexec -n N ./CASE\n"
       "  nautc CASE.ntl --emit-cpp FILE    write the generated C++\n"
       "  nautc CASE.ntl --emit-project DIR write a standalone CMake project\n"
       "  nautc check CASE.ntl              diagnostics only\n"
@@ -62,6 +63,8 @@ int run_compile(int argc, char** argv) {
   app.add_flag("--debug", a.build.debug, "build with debug information (-g; -O0 unless --opt)");
   app.add_flag("--no-fusion", no_fusion, "one loop per equation (no loop or pair-pass fusion)");
   app.add_flag("--no-line", no_line, "no #line directives back to the .ntl source");
+  app.add_flag("--mpi", a.build.mpi,
+               "build an MPI executable (Open MPI, parallel HDF5; run with mpiexec -n N)");
   app.add_flag("-v,--verbose", a.build.verbose, "say what the build does (cache hits, commands)");
   app.add_flag("--version", version, "print the version and exit");
   try {

@@ -124,6 +124,13 @@ std::optional<Error> write_vtk(const std::string& path, const SnapshotView& snap
 /// A ParaView collection: entries are (time, file name relative to the .pvd). Atomic rewrite.
 std::optional<Error> write_pvd(const std::string& path,
                                const std::vector<std::pair<double, std::string>>& entries);
+/// One entry of a collection whose times have several pieces (the MPI executable: one per rank).
+struct PvdEntry {
+  double time = 0.0;
+  int part = 0;      ///< the piece number (`part`); ParaView shows a time's parts as one dataset
+  std::string file;  ///< relative to the .pvd
+};
+std::optional<Error> write_pvd(const std::string& path, const std::vector<PvdEntry>& entries);
 
 /// An HDF5 series: CASE.h5 with a group per output ("step_000000": datasets r (n x 3, padded), id
 /// (int64), gid (int32), each field (n, n x 3 or n x 9, padded); attributes time, step,

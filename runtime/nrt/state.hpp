@@ -17,6 +17,7 @@
 
 #include "nrt/check.hpp"
 #include "nrt/neighbours.hpp"
+#include "nrt/reduce.hpp"
 #include "nrt/rng.hpp"
 #include "nrt/state_base.hpp"
 
@@ -125,6 +126,30 @@ class State : public StateCore<Case::dim> {
     this->report_nonfinite(equation, name, -1, -1, tensor_data(value), tensor_size(value));
     return false;
   }
+  /// A loop's `bad` mask as every process sees it: the identity here (one process); the MPI
+  /// state (nrt::mpi::State) ORs it over the ranks. Generated code calls it before
+  /// `if (bad != 0u)`, so one generated source serves both runtimes.
+  unsigned agree_bad(unsigned bad) const { return bad; }
+
+  /// The case's reductions (sum/mean/max/min over this process's particles): nrt::reduce_*;
+  /// the MPI state's members of the same names reduce over every rank.
+  template <class F>
+  auto reduce_sum(int n, F&& f) const {
+    return nrt::reduce_sum(n, f);
+  }
+  template <class F>
+  auto reduce_mean(int n, F&& f) const {
+    return nrt::reduce_mean(n, f);
+  }
+  template <class F>
+  double reduce_max(int n, F&& f) const {
+    return nrt::reduce_max(n, f);
+  }
+  template <class F>
+  double reduce_min(int n, F&& f) const {
+    return nrt::reduce_min(n, f);
+  }
+
   /// After an equation assigning dt: false (with a message) unless 0 < g.dt < inf.
   bool positive_dt(const char* equation) { return this->check_dt(g.dt, equation); }
 

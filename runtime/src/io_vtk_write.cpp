@@ -163,14 +163,21 @@ std::optional<Error> write_vtk(const std::string& path, const SnapshotView& s, b
 
 std::optional<Error> write_pvd(const std::string& path,
                                const std::vector<std::pair<double, std::string>>& entries) {
+  std::vector<PvdEntry> parts;
+  parts.reserve(entries.size());
+  for (const auto& [time, file] : entries) parts.push_back(PvdEntry{time, 0, file});
+  return write_pvd(path, parts);
+}
+
+std::optional<Error> write_pvd(const std::string& path, const std::vector<PvdEntry>& entries) {
   std::string xml =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
-  for (const auto& [time, file] : entries) {
+  for (const auto& e : entries) {
     xml += "    <DataSet timestep=\"";
-    detail::append_double(xml, time);
-    xml += fmt::format("\" group=\"\" part=\"0\" file=\"{}\"/>\n", xml_escape(file));
+    detail::append_double(xml, e.time);
+    xml += fmt::format("\" group=\"\" part=\"{}\" file=\"{}\"/>\n", e.part, xml_escape(e.file));
   }
   xml += "  </Collection>\n</VTKFile>\n";
   return write_file_atomic(path, xml);

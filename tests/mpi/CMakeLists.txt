@@ -68,3 +68,27 @@ add_dependencies(test_mpi_run mpi_hand_case mpi_hand_case_serial)
 add_test(NAME test_mpi_run COMMAND test_mpi_run)
 set_tests_properties(test_mpi_run PROPERTIES LABELS "e2e;mpi" PROCESSORS 4
                      ENVIRONMENT "${NAUT_MPI_TEST_ENV}" TIMEOUT 180)
+
+# nautc --mpi end to end (nautc_test.cpp): DEM, SPH, gravity and social-force cases compiled by
+# nautc for both runtime flavours, run serially and on 1, 2 and 4 ranks, outputs compared.
+# NAUT_MPI_TEST_NAUTC: a nautc built from the same source in another (serial) tree, so that this
+# tree need not build the compiler (CI: build/ci/bin/nautc); it links that tree's lib/libnrt.a
+# and, through NAUTC_MPI_LIB_DIR, this tree's lib/mpi/. Empty: this tree's nautc.
+set(NAUT_MPI_TEST_NAUTC "" CACHE FILEPATH "nautc for test_mpi_nautc (empty: build this tree's)")
+add_executable(test_mpi_nautc nautc_test.cpp)
+target_link_libraries(test_mpi_nautc PRIVATE nrt GTest::gtest_main)
+if(NAUT_MPI_TEST_NAUTC)
+  set(naut_test_nautc ${NAUT_MPI_TEST_NAUTC})
+else()
+  set(naut_test_nautc $<TARGET_FILE:nautc>)
+  add_dependencies(test_mpi_nautc nautc nrt)
+endif()
+target_compile_definitions(test_mpi_nautc PRIVATE NAUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  MPIEXEC="${MPIEXEC_EXECUTABLE}" NAUTC="${naut_test_nautc}"
+  CASES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/cases" EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+naut_warnings(test_mpi_nautc)
+# What nautc --mpi links: lib/mpi/{libnrt_mpi,libnrt}.a (the MPI flavour).
+add_dependencies(test_mpi_nautc nrt_par nrt_mpi)
+add_test(NAME test_mpi_nautc COMMAND test_mpi_nautc)
+set_tests_properties(test_mpi_nautc PROPERTIES LABELS "e2e;mpi" PROCESSORS 4 TIMEOUT 900
+  ENVIRONMENT "${NAUT_MPI_TEST_ENV};NAUTC_MPI_LIB_DIR=${PROJECT_BINARY_DIR}/lib/mpi")

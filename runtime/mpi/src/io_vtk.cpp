@@ -84,17 +84,10 @@ std::optional<io::Error> VtkSeries::append(const io::SnapshotView& local, std::s
     while (!entries_.empty() && entries_.back().index >= index) entries_.pop_back();
     for (int p = 0; p < comm_.size; ++p)
       entries_.push_back(Entry{local.time, p, piece_name(index, p), index});
-    std::string xml =
-        "<?xml version=\"1.0\"?>\n"
-        "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-        "  <Collection>\n";
-    for (const Entry& e : entries_) {
-      xml += "    <DataSet timestep=\"";
-      io::detail::append_double(xml, e.time);
-      xml += fmt::format("\" group=\"\" part=\"{}\" file=\"{}\"/>\n", e.part, e.file);
-    }
-    xml += "  </Collection>\n</VTKFile>\n";
-    pvd = io::write_file_atomic(dir_ + "/" + name_ + ".pvd", xml);
+    std::vector<io::PvdEntry> parts;
+    parts.reserve(entries_.size());
+    for (const Entry& e : entries_) parts.push_back(io::PvdEntry{e.time, e.part, e.file});
+    pvd = io::write_pvd(dir_ + "/" + name_ + ".pvd", parts);
   }
   if (auto e = agreed(comm_, pvd)) return e;
   file = dir_ + "/" + io::step_name(index) + ".p*.vtk";

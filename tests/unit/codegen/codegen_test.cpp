@@ -116,14 +116,15 @@ TEST(Codegen, SkeletonBannerAndNames) {
   EXPECT_THAT(cpp, HasSubstr("f(\"int\", f_int, nrt::FieldTraits{false, true});"));
   EXPECT_THAT(cpp, HasSubstr("double g_main{};"));
   EXPECT_THAT(cpp, HasSubstr("G.g_s = s.param(\"s\", 2.0);"));
-  EXPECT_THAT(cpp,
-              HasSubstr("int main(int argc, char** argv) { return nrt::run<Case>(argc, argv); }"));
+  EXPECT_THAT(
+      cpp,
+      HasSubstr("int main(int argc, char** argv) { return nrt::run_case<Case>(argc, argv); }"));
   EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(static) reduction(| : bad)"));
   EXPECT_THAT(cpp, HasSubstr("const auto& nb = s.neighbours();"));
   EXPECT_THAT(cpp, HasSubstr("s.refresh(P.f_int);"));
   EXPECT_THAT(cpp, HasSubstr("S.b_c[i] = v;"));  // c reads itself at j: buffered
   EXPECT_THAT(cpp, HasSubstr("P.f_c.swap(S.b_c);"));
-  EXPECT_THAT(cpp, HasSubstr("nrt::reduce_sum(s.n, [&](int i) { return P.f_c[i]; })"));
+  EXPECT_THAT(cpp, HasSubstr("s.reduce_sum(s.n, [&](int i) { return P.f_c[i]; })"));
   EXPECT_THAT(cpp, HasSubstr("s.moved();"));
   EXPECT_THAT(cpp, HasSubstr("equation 'diffuse' (case.ntl:10)"));
   EXPECT_THAT(cpp, HasSubstr("the equation at case.ntl:11"));

@@ -233,5 +233,102 @@ TEST(Commands, RelativeFilesResolveBesideTheCaseFromAnyDirectory) {
   EXPECT_THAT(src.str(), HasSubstr("add_points(\"pts.xyz\""));
 }
 
+TEST(Build, MpiFlagsUseTheMpiFlavourOnly) {
+  Layout l;
+  l.runtime_dir = "/rt";
+  l.libnrt = "/p/lib/libnrt.a";
+  l.mpi_lib_dir = "/p/lib/mpi";
+  BuildOptions o;
+  o.mpi = true;
+  const auto f = compile_flags(l, o);
+  EXPECT_THAT(f, Contains("-DNRT_MPI"));
+  EXPECT_THAT(f, Contains("-I/rt/mpi"));
+  EXPECT_THAT(f, Contains("/usr/include/hdf5/openmpi"));
+  EXPECT_THAT(f, ::testing::Not(Contains("/usr/include/hdf5/serial")));
+  EXPECT_NE(f, compile_flags(l, {}));  // the cache key differs
+  EXPECT_EQ(runtime_archives(l, true),
+            (std::vector<std::string>{"/p/lib/mpi/libnrt_mpi.a", "/p/lib/mpi/libnrt.a"}));
+  EXPECT_EQ(runtime_archives(l, false), std::vector<std::string>{"/p/lib/libnrt.a"});
+}
+
+/// A 3-D case with one `within all` sum whose summand is `term` (reading fields m and v).
+std::string all_pairs_case(const std::string& term) {
+  return "dimensions 3\ndomain {\n  cell = 1\n  min = [-4, -4, -4]\n  max = [4, 4, 4]\n"
+         "  boundary = cutoff\n}\nparticles p = lattice(origin = [0, 0, 0], size = [2, 2, 2], "
+         "spacing = 1)\nfield m = 1\nfield v : vector = 0\nfield a : vector = 0\n"
+         "pair pull(m, v) : vector within all {\n  sum " +
+         term + "\n}\nstep {\n  a = pull(m, v)\n}\nrun for 1 steps\n";
+}
+
+std::string emit_with(const fs::path& d, const std::string& text, bool mpi, int& rc,
+                      std::string& err_text) {
+  std::ofstream(d / "c.ntl") << text;
+  CompileArgs a;
+  a.input = (d / "c.ntl").string();
+  a.emit_cpp = (d / (mpi ? "mpi.cpp" : "serial.cpp")).string();
+  a.build.mpi = mpi;
+  std::ostringstream err;
+  rc = compile_command(a, err);
+  err_text = err.str();
+  std::ifstream in(a.emit_cpp);
+  std::stringstream src;
+  src << in.rdbuf();
+  return src.str();
+}
+
+TEST(Commands, MpiRingPassIsInTheOneGeneratedSource) {
+  const fs::path d = scratch("mpi_ring");
+  int rc = -1;
+  std::string err;
+  const std::string text = all_pairs_case("m[i] * m[j] * n_ij / d_ij^2");
+  const std::string mpi = emit_with(d, text, true, rc, err);
+  ASSERT_EQ(rc, 0) << err;
+  EXPECT_EQ(err, "");
+  EXPECT_THAT(mpi, HasSubstr("#if NRT_FLAVOUR_MPI"));
+  EXPECT_THAT(mpi, HasSubstr("nrt::mpi::ring_pass<3>(s.comm(), P.r.data(), mj.data(), n"));
+  EXPECT_THAT(mpi, HasSubstr("mj[i] = P.f_m[i];"));
+  EXPECT_THAT(mpi, HasSubstr("b.m[j]"));
+  EXPECT_THAT(mpi, HasSubstr("if (d2 > 0.0)"));
+  EXPECT_THAT(mpi, HasSubstr("nrt::run_case<Case>(argc, argv)"));
+  EXPECT_THAT(mpi, ::testing::Not(HasSubstr("#error")));
+  // The same text without --mpi: one source builds either flavour.
+  EXPECT_EQ(emit_with(d, text, false, rc, err), mpi);
+}
+
+TEST(Commands, MpiRejectsWithinAllBeyondRAndOneScalar) {
+  const fs::path d = scratch("mpi_reject");
+  int rc = -1;
+  std::string err;
+  const std::string text = all_pairs_case("m[j] * (v[j] - v[i])");
+  (void)emit_with(d, text, true, rc, err);
+  EXPECT_EQ(rc, 1);
+  EXPECT_THAT(err, HasSubstr("c.ntl:16:7: error: within all is not supported with --mpi yet "
+                             "beyond r and one scalar field at j (this sum reads 'v' at j as "
+                             "well as 'm')"));
+  EXPECT_FALSE(fs::exists(d / "mpi.cpp"));
+  // Without --mpi the case compiles, and its MPI flavour would stop at an #error.
+  const std::string serial = emit_with(d, text, false, rc, err);
+  EXPECT_EQ(rc, 0) << err;
+  EXPECT_THAT(serial, HasSubstr("#if NRT_FLAVOUR_MPI\n#error"));
+}
+
+TEST(Commands, MpiExecutableNeedsTheMpiRuntime) {
+  const fs::path d = scratch("mpi_runtime");
+  std::ofstream(d / "c.ntl") << all_pairs_case("m[j] * r_ij");
+  setenv("NAUTC_MPI_LIB_DIR", (d / "no_mpi_here").c_str(), 1);
+  EXPECT_EQ(find_layout().mpi_lib_dir, (d / "no_mpi_here").string());
+  CompileArgs a;
+  a.input = (d / "c.ntl").string();
+  a.output = (d / "c").string();
+  a.build.mpi = true;
+  std::ostringstream err;
+  const int rc = compile_command(a, err);
+  unsetenv("NAUTC_MPI_LIB_DIR");
+  EXPECT_EQ(rc, 1);
+  EXPECT_THAT(err.str(), HasSubstr("nautc: error: --mpi needs the MPI runtime '" +
+                                   (d / "no_mpi_here" / "libnrt_mpi.a").string() + "'"));
+  EXPECT_FALSE(fs::exists(d / "c"));
+}
+
 }  // namespace
 }  // namespace naut::driver
