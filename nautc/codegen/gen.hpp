@@ -41,6 +41,9 @@ struct RingPlan {
 };
 RingPlan ring_plan(const lower::LoopProgram& lp, const lower::Loop& loop);
 
+/// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
+/// neighbour pass has a constant or param radius, r is written, fusion on), else "" (step.cpp).
+std::string verlet_reach(const Gen& g);
 /// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.
