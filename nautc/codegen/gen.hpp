@@ -31,10 +31,20 @@ struct Gen {
   bool has_scratch() const;
 };
 
+/// How an all-pairs loop runs on MPI ranks (mpi.cpp): a ring pass of r and at most one scalar
+/// field read at j (`scalar`, -1: none). Not `ok` (with `why`, located at `at`): not supported.
+struct RingPlan {
+  bool ok = false;
+  int scalar = -1;
+  std::string why;
+  SourceRange at;
+};
+RingPlan ring_plan(const lower::LoopProgram& lp, const lower::Loop& loop);
+
 /// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
 /// neighbour pass has a constant or param radius, r is written, fusion on), else "" (step.cpp).
 std::string verlet_reach(const Gen& g);
-/// Writes `nrt::Status Case::step(nrt::State<Case>& s) { … }` (step.cpp).
+/// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.
 void emit_scratch(Gen& g);

@@ -10,6 +10,7 @@
 /// the state exists and finalised after it is gone; every rank returns the same exit code.
 #include <string>
 
+#include "nrt/driver.hpp"
 #include "nrt/mpi/comm.hpp"
 #include "nrt/mpi/driver.hpp"
 #include "nrt/mpi/state.hpp"
@@ -50,6 +51,7 @@ class CaseAdapter final : public Hooks {
 /// The executable: `int main(int argc, char** argv) { return nrt::mpi::run<Case>(argc, argv); }`.
 template <class Case>
 int run(int argc, char** argv) {
+  nrt::choose_spin_count(argv);  // before MPI_Init: it may execute the program again
   Session session(argc, argv);
   int rc = 0;
   {
