@@ -2,9 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <set>
+#include <utility>
+#include <vector>
 
 #include "codegen/codegen.hpp"
 #include "lower/walk.hpp"
@@ -223,6 +226,50 @@ std::string ExprEmitter::binary(const ast::Binary& b, const ExprContext& ctx) co
   return fmt::format("({} {} {})", l, ops[static_cast<int>(b.op)], emit(*b.rhs, ctx));
 }
 
+namespace {
+
+bool is_mul_div(const ast::Expr& e) {
+  const auto* b = std::get_if<ast::Binary>(&e.node);
+  return b && (b->op == ast::BinaryOp::mul || b->op == ast::BinaryOp::div);
+}
+
+}  // namespace
+
+/// A vector-valued chain of `*` and `/` whose other factors are scalars, with the vector
+/// moved to the end: `((c*m_i)*m_j)*n_ij/d2` becomes `(((c*m_i)*m_j)/d2)*n_ij`, so a
+/// division is one scalar division instead of one per component (docs/language.md,
+/// "floating-point: what nautc reorders"). "" when `e` is no such chain or the vector is
+/// already last.
+std::string ExprEmitter::vector_chain(const Expr& e, const ExprContext& ctx) const {
+  using ast::BinaryOp;
+  if (e.type.shape != Shape::vector || !is_mul_div(e)) return "";
+  std::vector<std::pair<BinaryOp, const Expr*>> factors;  // in evaluation order
+  const Expr* x = &e;
+  while (x->type.shape == Shape::vector && is_mul_div(*x)) {
+    const auto& b = std::get<ast::Binary>(x->node);
+    factors.emplace_back(b.op, b.rhs.get());
+    x = b.lhs.get();
+  }
+  factors.emplace_back(BinaryOp::mul, x);
+  std::reverse(factors.begin(), factors.end());
+  std::size_t vec = factors.size();
+  for (std::size_t k = 0; k < factors.size(); ++k) {
+    const Shape sh = factors[k].second->type.shape;
+    if (sh == Shape::vector && vec == factors.size() && factors[k].first == BinaryOp::mul)
+      vec = k;
+    else if (sh != Shape::scalar)
+      return "";  // two vectors, a matrix, or a division by a vector
+  }
+  const std::size_t first = vec == 0 ? 1 : 0;  // the first scalar factor
+  if (vec + 1 == factors.size() || factors[first].first != BinaryOp::mul) return "";
+  std::string scalar = emit(*factors[first].second, ctx);
+  for (std::size_t k = first + 1; k < factors.size(); ++k)
+    if (k != vec)
+      scalar = fmt::format("({} {} {})", scalar, factors[k].first == BinaryOp::mul ? "*" : "/",
+                           emit(*factors[k].second, ctx));
+  return fmt::format("({} * {})", scalar, emit(*factors[vec].second, ctx));
+}
+
 std::string ExprEmitter::vector_lit(const Expr& e, const ast::VectorLit& v,
                                     const ExprContext& ctx) const {
   std::string s = e.type.shape == Shape::matrix ? "M{{" : "V{{";
@@ -299,7 +346,10 @@ std::string ExprEmitter::emit_node(const Expr& e, const ExprContext& ctx) const 
   }
   if (const auto* u = std::get_if<Unary>(&e.node))
     return (u->op == UnaryOp::neg ? "(-" : "(!") + emit(*u->operand, ctx) + ")";
-  if (const auto* b = std::get_if<Binary>(&e.node)) return binary(*b, ctx);
+  if (const auto* b = std::get_if<Binary>(&e.node)) {
+    std::string chain = vector_chain(e, ctx);
+    return chain.empty() ? binary(*b, ctx) : chain;
+  }
   if (const auto* c = std::get_if<Conditional>(&e.node))
     return fmt::format("({} ? {} : {})", emit(*c->cond, ctx), emit_as(*c->then_expr, e.type, ctx),
                        emit_as(*c->else_expr, e.type, ctx));

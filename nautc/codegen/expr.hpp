@@ -91,6 +91,7 @@ class ExprEmitter {
   std::string pair_call(const ast::Call& c, const ExprContext& ctx) const;
   std::string reduction_call(const ast::Call& c, const ExprContext& ctx) const;
   std::string binary(const ast::Binary& b, const ExprContext& ctx) const;
+  std::string vector_chain(const ast::Expr& e, const ExprContext& ctx) const;
   std::string vector_lit(const ast::Expr& e, const ast::VectorLit& v, const ExprContext& ctx) const;
   std::string args(const ast::Call& c, const ExprContext& ctx) const;
   int int_arg(const ast::Expr& e) const;

@@ -411,6 +411,9 @@ class LoopWriter {
       need_n = need_n || instance_uses(g_.p, inst(s), "n_ij");
       need_d = need_d || need_n || instance_uses(g_.p, inst(s), "d_ij");
     }
+    const std::string guard = guard_text();
+    if (!guard.empty())
+      w.open(fmt::format("if ({}) {{  // the sums are used only where this holds", guard));
     if (ring_) {
       w.open("for (std::int64_t j = 0; j < b.count; ++j) {");
     } else {
@@ -448,9 +451,19 @@ class LoopWriter {
       w.close();
     else
       close_candidates();
+    if (!guard.empty()) w.close();
     for (const auto& s : loop_.sums)
       if (s.stored && !ring_)
         w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
+  }
+
+  /// The condition under which the neighbour loop runs at i (Loop::guard), or "" (always): not
+  /// when this pass records the pair list for later passes, nor in lanes or the MPI ring.
+  std::string guard_text() const {
+    if (!loop_.guard || ring_ || split_ || list_ == ListUse::build) return "";
+    ExprContext c;
+    c.where = Where::particle;
+    return g_.ex.emit(*loop_.guard, c);
   }
 
   /// Opens the loop over the candidates j of i: the pair list, the 3^D cells (recording the

@@ -55,6 +55,12 @@ struct Loop {
   std::vector<Assign> body;
   std::vector<int> refresh;     ///< fields read at j whose ghosts must be refreshed first
   std::vector<int> reads_at_j;  ///< every per-particle symbol read at j (r included)
+  /// When set, the loop's sums are needed only at particles where this per-particle condition
+  /// holds: every equation of the loop that uses a sum has this `where` (the same expression),
+  /// no sum is stored, the condition uses no pair sum and reads nothing the loop writes. The
+  /// code generator may then skip the neighbour loop at the other particles (their sums are
+  /// never read), which leaves the results at every particle unchanged, bit for bit.
+  const ast::Expr* guard = nullptr;
 };
 
 struct Reduce {

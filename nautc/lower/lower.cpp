@@ -32,6 +32,73 @@ std::string builtin_name(const Call& c) {
   return c.builtin.empty() ? c.callee : c.builtin;
 }
 
+/// True when `e` calls a pair interaction (a `fn` call's expansion included).
+bool contains_pair(const Expr& e) {
+  if (const auto* c = std::get_if<Call>(&e.node); c && c->kind == CallKind::pair) return true;
+  bool found = false;
+  for_each_child(e, [&](const Expr& ch) { found = found || contains_pair(ch); });
+  return found;
+}
+
+bool same_expr(const Program& p, const Expr* a, const Expr* b);
+
+/// Two checked expressions that evaluate the same thing the same way (same tree, same
+/// symbols, same literals); false when unsure.
+bool same_node(const Program& p, const Expr& a, const Expr& b) {
+  if (a.node.index() != b.node.index()) return false;
+  if (const auto* x = std::get_if<ast::NumberLit>(&a.node))
+    return x->value == std::get<ast::NumberLit>(b.node).value;
+  if (const auto* x = std::get_if<ast::BoolLit>(&a.node))
+    return x->value == std::get<ast::BoolLit>(b.node).value;
+  if (const auto* x = std::get_if<ast::NameRef>(&a.node)) {
+    const int s = symbol_of(p, a);
+    return s == symbol_of(p, b) && (s >= 0 || x->name == std::get<ast::NameRef>(b.node).name);
+  }
+  if (is_qualified_name(p, a) || is_qualified_name(p, b))
+    return is_qualified_name(p, a) && is_qualified_name(p, b) && symbol_of(p, a) == symbol_of(p, b);
+  if (const auto* x = std::get_if<ast::Member>(&a.node)) {
+    const auto& y = std::get<ast::Member>(b.node);
+    return x->member == y.member && same_expr(p, x->base.get(), y.base.get());
+  }
+  if (const auto* x = std::get_if<ast::Unary>(&a.node)) {
+    const auto& y = std::get<ast::Unary>(b.node);
+    return x->op == y.op && same_expr(p, x->operand.get(), y.operand.get());
+  }
+  if (const auto* x = std::get_if<ast::Binary>(&a.node)) {
+    const auto& y = std::get<ast::Binary>(b.node);
+    return x->op == y.op && same_expr(p, x->lhs.get(), y.lhs.get()) &&
+           same_expr(p, x->rhs.get(), y.rhs.get());
+  }
+  if (const auto* x = std::get_if<ast::Conditional>(&a.node)) {
+    const auto& y = std::get<ast::Conditional>(b.node);
+    return same_expr(p, x->cond.get(), y.cond.get()) &&
+           same_expr(p, x->then_expr.get(), y.then_expr.get()) &&
+           same_expr(p, x->else_expr.get(), y.else_expr.get());
+  }
+  if (const auto* x = std::get_if<Call>(&a.node)) {
+    const auto& y = std::get<Call>(b.node);
+    if (x->kind != y.kind || x->builtin != y.builtin || x->callee != y.callee) return false;
+    if (x->kind == CallKind::function) return same_expr(p, x->expansion.get(), y.expansion.get());
+    if (x->kind != CallKind::builtin || x->args.size() != y.args.size()) return false;
+    for (std::size_t k = 0; k < x->args.size(); ++k)
+      if (!same_expr(p, x->args[k].get(), y.args[k].get())) return false;
+    return true;
+  }
+  if (const auto* x = std::get_if<ast::VectorLit>(&a.node)) {
+    const auto& y = std::get<ast::VectorLit>(b.node);
+    if (x->elems.size() != y.elems.size()) return false;
+    for (std::size_t k = 0; k < x->elems.size(); ++k)
+      if (!same_expr(p, x->elems[k].get(), y.elems[k].get())) return false;
+    return true;
+  }
+  return false;  // PairRef: not in a per-particle condition
+}
+
+bool same_expr(const Program& p, const Expr* a, const Expr* b) {
+  if (!a || !b) return a == b;
+  return a->type == b->type && same_node(p, *a, *b);
+}
+
 /// Per-particle symbols read at i and at j, and globals read.
 struct Access {
   std::set<int> at_i, at_j, globals;
@@ -301,11 +368,38 @@ class Lowerer {
       out_.sums.emplace(c, lower::SumRef{s.id, false});
     }
     open_->body.push_back(a);
+    if (!h.sums.empty()) note_guard(*a.eq);
     open_writes_.insert(a.symbol);
     open_sum_reads_.merge(h.sum_reads);
     // Writing r confines the particles at once (wrap/reflect/remove): later equations must see
     // the confined positions, so the loop ends here.
     if (a.kind == TargetKind::position) close_loop();
+  }
+
+  /// The open loop's equation `eq` uses pair sums of the loop: its `where` must be the loop's
+  /// guard (and must not need a pair sum itself).
+  void note_guard(const ast::Equation& eq) {
+    if (!eq.where || contains_pair(*eq.where))
+      guard_ok_ = false;
+    else if (!guard_)
+      guard_ = eq.where.get();
+    else if (!same_expr(p_, guard_, eq.where.get()))
+      guard_ok_ = false;
+  }
+
+  /// The open loop's guard, when it has one that reads nothing the loop writes.
+  const Expr* take_guard() {
+    const Expr* g = guard_ok_ ? guard_ : nullptr;
+    guard_ = nullptr;
+    guard_ok_ = true;
+    if (!g) return nullptr;
+    Access reads;
+    collect_reads(*g, reads);
+    for (int w : open_writes_)
+      if (reads.reads(w) || reads.globals.count(w)) return nullptr;
+    for (const auto& s : open_->sums)
+      if (s.stored) return nullptr;
+    return g;
   }
 
   /// A loop that only fills scratch arrays with pair sums (for reductions), one per kind.
@@ -351,7 +445,9 @@ class Lowerer {
 
   void close_loop() {
     if (!open_) return;
+    const Expr* guard = take_guard();
     Loop loop = std::move(*open_);
+    loop.guard = loop.sums.empty() ? nullptr : guard;
     open_.reset();
     Access reads = std::move(open_sum_reads_);
     open_sum_reads_ = Access{};
@@ -393,7 +489,9 @@ class Lowerer {
   std::optional<Loop> open_;
   std::set<int> open_writes_;
   Access open_sum_reads_;
-  std::set<int> fresh_;  ///< fields whose ghost copies are up to date
+  std::set<int> fresh_;          ///< fields whose ghost copies are up to date
+  const Expr* guard_ = nullptr;  ///< the open loop: the `where` of its equations using sums
+  bool guard_ok_ = true;         ///< the open loop: every such equation has that `where`
   int next_sum_ = 0, next_red_ = 0;
 };
 

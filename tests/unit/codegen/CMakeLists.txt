@@ -1,7 +1,9 @@
 naut_gtest(test_codegen unit SOURCES codegen_test.cpp DEPS naut_codegen naut_lower)
 
 # The Verlet list end to end: nautc builds cases/verlet.ntl; restart, threads, reference form.
-naut_gtest(test_verlet_e2e e2e SOURCES verlet_e2e_test.cpp DEPS nrt PROPERTIES TIMEOUT 300)
+# The tests share one work directory (each process rebuilds it): never two at once.
+naut_gtest(test_verlet_e2e e2e SOURCES verlet_e2e_test.cpp DEPS nrt
+  PROPERTIES TIMEOUT 300 RESOURCE_LOCK verlet_work)
 target_compile_definitions(test_verlet_e2e PRIVATE
   NAUTC_PATH="$<TARGET_FILE:nautc>"
   VERLET_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/verlet.ntl"

@@ -258,6 +258,84 @@ TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranchInLanes) {
   EXPECT_THAT(with_self, Not(HasSubstr("nrt::Lanes")));
 }
 
+/// A vector in a chain of scalar `*` and `/` is moved last: the divisions are scalar ones.
+TEST(Codegen, VectorChainsDivideScalarsFirst) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("a", Shape::vector);
+  f.b.field("b", Shape::vector);
+  f.b.field("c", Shape::vector);
+  f.b.field("u", Shape::vector);
+  auto mi = [&] { return f.b.at("m", Side::i); };
+  auto mj = [&] { return f.b.at("m", Side::j); };
+  using ast::BinaryOp;
+  f.b.eq("a", f.b.pair(B::bin(BinaryOp::div, B::mul(B::mul(mi(), mj()), f.b.name("n_ij")),
+                              f.b.name("d_ij"))));
+  f.b.eq("b", f.b.pair(B::bin(BinaryOp::div, B::mul(f.b.name("n_ij"), mj()), f.b.name("d_ij"))));
+  f.b.eq("c", f.b.pair(B::mul(mj(), f.b.name("n_ij"))));
+  f.b.eq("u", f.b.pair(B::bin(BinaryOp::div, f.b.name("n_ij"), f.b.name("d_ij"))));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("(((P.f_m[i] * P.f_m[j]) / d_ij) * n_ij)"));
+  EXPECT_THAT(cpp, HasSubstr("((P.f_m[j] / d_ij) * n_ij)"));
+  EXPECT_THAT(cpp, HasSubstr("(P.f_m[j] * n_ij)"));  // already last: as written
+  EXPECT_THAT(cpp, HasSubstr("(n_ij / d_ij)"));      // no scalar factor to start with
+  EXPECT_THAT(cpp, Not(HasSubstr("* n_ij) / d_ij")));
+}
+
+/// `where gid == 1` (built fresh for each use).
+ast::ExprPtr people(const ProgramBuilder& b) {
+  return B::bin(ast::BinaryOp::eq, b.name("gid"), B::num(1));
+}
+
+constexpr const char* guard_note = "// the sums are used only where this holds";
+
+/// When every equation that uses a pass's sums has the same `where`, the neighbour loop runs
+/// only where it holds; otherwise at every particle.
+TEST(Codegen, PairSumsOnlyWhereEveryUserNeedsThem) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("a");
+  f.b.field("q");
+  f.b.field("c");
+  f.b.eq("c", B::num(2));  // no sum: any condition
+  f.b.eq("a", f.b.pair(f.b.at("m", Side::j)), people(f.b));
+  f.b.eq("q", B::add(f.b.name("q"), f.b.pair(f.b.at("m", Side::j))), people(f.b));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(
+      cpp, HasSubstr("if ((static_cast<double>(P.gid[i]) == 1.0)) {  " + std::string(guard_note)));
+  EXPECT_EQ(count_of(cpp, guard_note), 1u);
+  for (const auto& st : f.lp.stages)
+    if (const auto* l = std::get_if<lower::Loop>(&st); l && !l->sums.empty()) {
+      EXPECT_NE(l->guard, nullptr);
+    }
+
+  Fixture unguarded;  // one user without the condition
+  unguarded.b.field("m");
+  unguarded.b.field("a");
+  unguarded.b.field("q");
+  unguarded.b.eq("a", unguarded.b.pair(unguarded.b.at("m", Side::j)), people(unguarded.b));
+  unguarded.b.eq("q", unguarded.b.pair(unguarded.b.at("m", Side::j)));
+  EXPECT_THAT(unguarded.generate(), Not(HasSubstr(guard_note)));
+
+  Fixture other;  // two different conditions
+  other.b.field("m");
+  other.b.field("a");
+  other.b.field("q");
+  other.b.eq("a", other.b.pair(other.b.at("m", Side::j)), people(other.b));
+  other.b.eq("q", other.b.pair(other.b.at("m", Side::j)),
+             B::bin(ast::BinaryOp::eq, other.b.name("gid"), B::num(2)));
+  EXPECT_THAT(other.generate(), Not(HasSubstr(guard_note)));
+
+  Fixture written;  // the condition reads a field the loop writes (before the sum's user)
+  written.b.field("m");
+  written.b.field("a");
+  written.b.field("c");
+  written.b.eq("c", B::num(1));
+  written.b.eq("a", written.b.pair(written.b.at("m", Side::j)),
+               B::bin(ast::BinaryOp::gt, written.b.name("c"), B::num(0)));
+  EXPECT_THAT(written.generate(), Not(HasSubstr(guard_note)));
+}
+
 /// Neighbour passes between two position updates share one pair list (the first records it),
 /// a lone pass scans its cells.
 TEST(Codegen, NeighbourPassesBetweenPositionUpdatesShareAPairList) {
