@@ -44,7 +44,7 @@ class CaseHooks {
 /// GOMP_SPINCOUNT (runtime/src/omp_env.cpp says why).
 extern const char* const default_spin_count;
 /// First thing in main: when neither variable is set (and not under valgrind), sets
-/// GOMP_SPINCOUNT=default_spin_count and executes /proc/self/exe again with the same argv
+/// GOMP_SPINCOUNT=default_spin_count and executes its own file again with the same argv
 /// (libgomp reads it before main); returns only when it did nothing or the exec failed.
 void choose_spin_count(char** argv);
 

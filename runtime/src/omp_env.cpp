@@ -32,9 +32,15 @@ void choose_spin_count(char** argv) {
   if (std::getenv("OMP_WAIT_POLICY") != nullptr || std::getenv("GOMP_SPINCOUNT") != nullptr ||
       under_valgrind())
     return;
+  // The file's own path, not /proc/self/exe: the process name (ps, top, /proc/PID/comm) is the
+  // last part of the path executed, and must stay the case's name.
+  char self[4096];
+  const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+  if (len <= 0) return;
+  self[len] = '\0';
   if (setenv("GOMP_SPINCOUNT", default_spin_count, 0) != 0) return;
-  execv("/proc/self/exe", argv);
-  unsetenv("GOMP_SPINCOUNT");  // exec failed (no /proc): run as we are
+  execv(self, argv);
+  unsetenv("GOMP_SPINCOUNT");  // exec failed (no /proc, a replaced file): run as we are
 }
 
 }  // namespace nrt

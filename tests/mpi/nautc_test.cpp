@@ -84,11 +84,13 @@ std::vector<nrt::io::Snapshot> outputs(const std::string& dir, const std::string
   }
 }
 
-/// Columns of one snapshot by particle id: r, gid, then every field (sorted by name).
+/// Columns of one snapshot by particle id: r, gid, then every field (sorted by name), except
+/// `skip` (the serial executable's Verlet reference positions, which an MPI one does not keep).
 using Rows = std::map<std::int64_t, std::vector<double>>;
-Rows by_id(const nrt::io::Snapshot& s) {
+Rows by_id(const nrt::io::Snapshot& s, const std::string& skip = "") {
   std::vector<const nrt::io::Array*> fields;
-  for (const auto& f : s.fields) fields.push_back(&f);
+  for (const auto& f : s.fields)
+    if (f.name != skip) fields.push_back(&f);
   std::sort(fields.begin(), fields.end(), [](auto* a, auto* b) { return a->name < b->name; });
   Rows m;
   for (std::size_t i = 0; i < s.n; ++i) {
@@ -106,7 +108,7 @@ Rows by_id(const nrt::io::Snapshot& s) {
 /// column's scale (a velocity near zero is compared with the largest velocity). Infinity when the
 /// particle sets differ.
 double worst_difference(const nrt::io::Snapshot& a, const nrt::io::Snapshot& b) {
-  const Rows x = by_id(a), y = by_id(b);
+  const Rows x = by_id(a, "nrt.list_r"), y = by_id(b, "nrt.list_r");
   if (x.size() != y.size() || x.empty()) return INFINITY;
   const std::size_t cols = x.begin()->second.size();
   std::vector<double> diff(cols, 0.0), scale(cols, 0.0);
@@ -200,13 +202,15 @@ void check_case(const CaseSpec& c) {
 const std::string cases = CASES_DIR;
 
 // Tolerances MPI vs serial: not zero, because a pair sum or a global sum may add its terms in
-// another order (see the top); measured on these cases: 0 for DEM, SPH and social force (their
-// sums happen to meet their terms in the same order here), 1.3e-15 for gravity.
+// another order (see the top); measured on these cases: 0 for SPH and social force (their
+// sums happen to meet their terms in the same order here), 4.7e-16 for gravity, 2.3e-8 for DEM.
 
 // DEM: 320 spheres settling in a box, contacts with up to ~6 neighbours: a contact force summed in
 // another order differs in the last bit, and the stiff Hertz contacts amplify that over 200 steps.
+// The serial executable keeps a Verlet list (nrt/verlet.hpp), which visits neighbours in its
+// reference cells' order, the MPI one scans the cells: measured 2.3e-8 relative after 200 steps.
 TEST(NautcMpi, DemBed) {
-  check_case({"dem", cases + "/dem.ntl", "", 1e-10, 5});
+  check_case({"dem", cases + "/dem.ntl", "", 1e-6, 5});
 }
 
 // SPH: ~290 particles, kernel sums over ~20 neighbours in another order, and an adaptive dt from a

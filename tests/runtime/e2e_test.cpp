@@ -435,6 +435,29 @@ TEST(E2E, ShortOpenMpSpinUnlessTheUserChoseOne) {
       << out;
   out = show("GOMP_SPINCOUNT=12345");
   EXPECT_NE(out.find("GOMP_SPINCOUNT = '12345'"), std::string::npos) << out;
+
+  // The executed-again process keeps the case's name (ps, top, /proc/PID/comm).
+  const pid_t pid = fork();
+  if (pid == 0) {
+    unsetenv("OMP_WAIT_POLICY");
+    unsetenv("GOMP_SPINCOUNT");
+    if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr)) _exit(98);
+    execl(hand_case.c_str(), hand_case.c_str(), "--end-time", "1e6", "--format", "none", "--quiet",
+          static_cast<char*>(nullptr));
+    _exit(97);
+  }
+  ASSERT_GT(pid, 0);
+  const std::string proc = "/proc/" + std::to_string(pid);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (slurp(proc + "/environ").find("GOMP_SPINCOUNT=") == std::string::npos &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(10))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const bool again = slurp(proc + "/environ").find("GOMP_SPINCOUNT=") != std::string::npos;
+  const std::string comm = slurp(proc + "/comm");
+  kill(pid, SIGKILL);
+  waitpid(pid, nullptr, 0);
+  EXPECT_TRUE(again) << "the executable did not run again with GOMP_SPINCOUNT set";
+  EXPECT_EQ(comm, fs::path(hand_case).filename().string().substr(0, 15) + "\n");
 }
 
 }  // namespace
