@@ -1,1 +1,1 @@
-naut_stage(diag SOURCES source.cpp diagnostics.cpp)
+naut_stage(diag SOURCES source.cpp diagnostics.cpp big_stack.cpp DEPS Threads::Threads)

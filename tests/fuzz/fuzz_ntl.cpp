@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ast/program.hpp"
+#include "diag/big_stack.hpp"
 #include "diag/diagnostics.hpp"
 #include "fuzz_common.hpp"
 #include "parse/parse.hpp"
@@ -12,7 +13,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 64 * 1024) return -1;  // the front end is linear; bigger inputs only slow fuzzing
-  naut::fuzz::with_big_stack([&] {
+  naut::with_big_stack([&] {
     naut::SourceManager sources;
     naut::Diagnostics diags(sources);
     const std::uint32_t file = sources.add(NAUT_FUZZ_CASE_DIR "/fuzz.ntl",

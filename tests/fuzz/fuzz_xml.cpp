@@ -5,13 +5,14 @@
 #include <string>
 
 #include "ast/printer.hpp"
+#include "diag/big_stack.hpp"
 #include "diag/diagnostics.hpp"
 #include "fuzz_common.hpp"
 #include "import/import.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > 64 * 1024) return -1;
-  naut::fuzz::with_big_stack([&] {
+  naut::with_big_stack([&] {
     naut::SourceManager sources;
     naut::Diagnostics diags(sources);
     const std::uint32_t file = sources.add(NAUT_FUZZ_CASE_DIR "/fuzz.xml",
