@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and fuzzes each for a while.
 #   scripts/fuzz.sh [--seconds N] [--target "T ..."] [--jobs J] [--parallel P] [--build DIR]
-#                   [--max-len BYTES] [--no-h5]
+#                   [--max-len BYTES] [--no-h5] [--seed S]
 # T is one of ntl, xml, points, snapshot (default: all). N is per target (default 60). P targets
 # run at once (default 1; CI runs 2 on its 2 cores). DIR (default build/fuzz) is configured like the
 # `ci-asan` preset (clang, ASan + UBSan + -fsanitize=fuzzer-no-link, NAUT_FUZZ=ON) unless it is
@@ -12,6 +12,9 @@
 # fuzz_snapshot reads odd-first-byte inputs as .h5; read_snapshot checks each .h5 in a forked
 # child (libhdf5 1.10 crashes on some corrupted files), which costs a fork per .h5 input: --no-h5
 # reads every input as VTK instead.
+# S fixes libFuzzer's random seed (CI passes 1, so a clean clone explores the same inputs each
+# run and a finding reproduces; the default is a fresh seed per run). A failure prints the
+# offending input as base64 and the log's report, so it is not lost with a CI machine.
 # Long run (docs/reliability.md): scripts/fuzz.sh --seconds 3600
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -21,6 +24,7 @@ jobs=2
 parallel=1
 max_len=16384
 no_h5=0
+seed=0
 build="$root/build/fuzz"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -30,9 +34,10 @@ while [ $# -gt 0 ]; do
     --parallel) parallel=$2; shift 2 ;;
     --max-len) max_len=$2; shift 2 ;;
     --no-h5) no_h5=1; shift ;;
+    --seed) seed=$2; shift 2 ;;
     --with-h5) shift ;;  # the default now
     --build) build=$2; shift 2 ;;
-    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown option '$1'" >&2; exit 1 ;;
   esac
 done
@@ -57,7 +62,6 @@ ulimit -s 1048576 2>/dev/null || true
 # A 64 MiB quarantine (default 256): freed memory is reused sooner, a third less CPU per input.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:quarantine_size_mb=64}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$root/tests/fuzz/lsan.supp}
 seeds="$build/seeds"
 rm -rf "$seeds"
 "$build/bin/fuzz_seeds" "$seeds"
@@ -68,7 +72,7 @@ fuzz_one() {
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
   "$build/bin/fuzz_$t" "$build/corpus/$t" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
-    -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
+    -seed="$seed" -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
 }
 
 declare -A pid_of rc_of
@@ -98,6 +102,13 @@ for t in $targets; do
   if [ "${rc_of[$t]}" -ne 0 ]; then
     status=1
     summary="$summary$t: FAILED (exit ${rc_of[$t]}) after ${execs:-?} executions; see $log and $build/artifacts/$t\n"
+    echo "fuzz.sh: $t failed; the end of its log:"
+    grep -v '^ *#[0-9]* 0x[0-9a-f]* in fuzzer::' "$log" | tail -n 40
+    for a in "$build/artifacts/$t"/*; do
+      [ -f "$a" ] || continue
+      echo "fuzz.sh: input $(basename "$a") as base64 (base64 -d > input; bin/fuzz_$t input):"
+      head -c 16384 "$a" | base64
+    done
   else
     summary="$summary$t: ${execs:-?} executions in ${seconds}s, no crash, hang or sanitizer report\n"
   fi

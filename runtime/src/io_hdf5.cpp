@@ -409,6 +409,18 @@ void H5Series::close() {
 
 namespace {
 
+/// Whether a dataset of `count` elements fits in the file that holds it: our writer stores every
+/// dataset contiguous and unfiltered, so a declared extent larger than the file is a corrupted
+/// one, refused before anything is allocated for it (a fuzzed file declared 2^31 integers).
+bool fits_in_file(hid_t set, hssize_t count) {
+  H5 file(H5Iget_file_id(set), H5Fclose);
+  H5 type(H5Dget_type(set), H5Tclose);
+  hsize_t file_bytes = 0;
+  if (!file || !type || H5Fget_filesize(file.get(), &file_bytes) < 0) return false;
+  const std::size_t element = H5Tget_size(type.get());
+  return element > 0 && static_cast<hsize_t>(count) <= file_bytes / element;
+}
+
 /// Reads a whole dataset as `mem_type` into `out` (resized to its element count).
 template <class T>
 bool read_dataset(hid_t group, const std::string& name, hid_t mem_type, std::vector<T>& out) {
@@ -416,7 +428,7 @@ bool read_dataset(hid_t group, const std::string& name, hid_t mem_type, std::vec
   if (!set) return false;
   H5 space(H5Dget_space(set.get()), H5Sclose);
   const hssize_t count = H5Sget_simple_extent_npoints(space.get());
-  if (count < 0) return false;
+  if (count < 0 || !fits_in_file(set.get(), count)) return false;
   out.resize(static_cast<std::size_t>(count));
   return count == 0 || H5Dread(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0;
 }

@@ -29,6 +29,20 @@ bool consistent(const nrt::io::Snapshot& s) {
 }
 }  // namespace
 
+// libhdf5 trusts sizes read from the file and mallocs them (0xcc6e96b9cc6e96b9 bytes in
+// H5C_protect for regressions/snapshot/hdf5-huge-malloc.bin). glibc's malloc returns NULL and
+// libhdf5 reports a clean error; ASan's allocator aborts instead unless told to return NULL as
+// glibc does. Our own code allocates with operator new, which still reports such a size under ASan.
+extern "C" const char* __asan_default_options() {
+  return "allocator_may_return_null=1";
+}
+// libhdf5 1.10 loses small blocks on some corrupted files (allocated and dropped inside the
+// library, e.g. after the NULL above; first seen on 2026-12-13). Our reader closes every id it
+// opens.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libhdf5_serial.so\n";
+}
+
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0 || size > 512 * 1024) return -1;
   static const std::string vtk = naut::fuzz::scratch_path(".vtk");
