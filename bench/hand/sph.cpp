@@ -12,7 +12,7 @@
 // to land on the case's output times (every 0.02) as the runtime does.
 // Particles re-sorted by cell (cells of R) after every position update, structure of arrays,
 // the three x-neighbour cells of a row as one contiguous range, branch-free masked pair loops
-// (`omp simd`), ONE pair pass per evaluation (ours makes two: see rates()). Full neighbour
+// (`omp simd`), ONE pair pass per evaluation (as ours since the eos runs first). Full neighbour
 // loops (each pair at both ends), as ours. Build: c++ -std=c++20
 // -O3 -march=native -fopenmp -fno-math-errno.
 #include "hand.hpp"
@@ -77,8 +77,8 @@ double wall_rate(const Fluid& f, const hand::Grid<2>& g, const Kernel& K, int i)
 }
 
 /// One evaluation of the rates: p from ρ first (it reads nothing else), then ONE pair pass
-/// gives ρ̇, a and u of the fluid (the case's continuity and momentum/xsph passes fused: the
-/// eos between them is per particle), ρ̇ only for the walls.
+/// gives ρ̇, a and u of the fluid, ρ̇ only for the walls (nautc does the same: a plain loop for
+/// the eos, then one pass whose momentum and xsph sums run only where gid == 0).
 void rates(Fluid& f, const hand::Grid<2>& g, const Kernel& K) {
   const int n = int(f.x.size());
   f.vol.resize(n), f.pr2.resize(n);

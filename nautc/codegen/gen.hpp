@@ -41,8 +41,10 @@ struct RingPlan {
 };
 RingPlan ring_plan(const lower::LoopProgram& lp, const lower::Loop& loop);
 
+/// min or max over the components of the domain's cell size, as C++ (verlet.cpp).
+std::string cell_extreme(const Gen& g, const char* op);
 /// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
-/// neighbour pass has a constant or param radius, r is written, fusion on), else "" (step.cpp).
+/// neighbour pass has a constant or param radius, r is written, fusion on), else "" (verlet.cpp).
 std::string verlet_reach(const Gen& g);
 /// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);

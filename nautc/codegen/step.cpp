@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
-#include <limits>
 #include <map>
 #include <set>
 
@@ -51,14 +50,6 @@ std::string zero_of(const Gen& g, const Type& t) {
   return t.shape == Shape::scalar ? "0.0" : g.ex.value_type(t) + "{}";
 }
 
-/// min or max over the components of the domain's cell size.
-std::string cell_extreme(const Gen& g, const char* op) {
-  std::string s = "s.info().domain.cell[0]";
-  for (int a = 1; a < g.p.dimensions; ++a)
-    s = fmt::format("nrt::{}({}, s.info().domain.cell[{}])", op, s, a);
-  return s;
-}
-
 /// How a neighbour pass finds its candidates: scanning the 27 cells around i, or reading the
 /// step's pair list (nrt/pair_list.hpp), which the first pass of a group builds.
 enum class ListUse : std::uint8_t { cells, build, read };
@@ -90,120 +81,6 @@ bool uses_pair_list(const lower::LoopProgram& lp) {
     if (u != ListUse::cells) return true;
   return false;
 }
-
-/// The value of a constant expression per component (numbers, consts, vectors, negation and
-/// + - * /, a scalar broadcast to `dims`), or empty when it does not fold here.
-std::vector<double> fold_const(const ast::Program& p, const ast::Expr& e, int dims) {
-  using Values = std::vector<double>;
-  if (const auto* n = std::get_if<ast::NumberLit>(&e.node)) return Values{n->value};
-  if (std::holds_alternative<ast::NameRef>(e.node)) {
-    const int k = lower::symbol_of(p, e);
-    if (k < 0 || p.symbols[k].kind != ast::SymbolKind::const_ || !p.symbols[k].value) return {};
-    const ast::ConstValue& v = *p.symbols[k].value;
-    if (v.type.shape == Shape::scalar) return Values{v.v[0]};
-    if (v.type.shape != Shape::vector) return {};
-    return Values(v.v.begin(), v.v.begin() + dims);
-  }
-  if (const auto* l = std::get_if<ast::VectorLit>(&e.node)) {
-    Values out;
-    for (const auto& x : l->elems) {
-      Values c = x ? fold_const(p, *x, dims) : Values{};
-      if (c.size() != 1) return {};
-      out.push_back(c[0]);
-    }
-    return out;
-  }
-  if (const auto* u = std::get_if<ast::Unary>(&e.node)) {
-    Values c =
-        u->op == ast::UnaryOp::neg && u->operand ? fold_const(p, *u->operand, dims) : Values{};
-    for (double& x : c) x = -x;
-    return c;
-  }
-  const auto* b = std::get_if<ast::Binary>(&e.node);
-  if (!b || !b->lhs || !b->rhs || b->op > ast::BinaryOp::div) return {};
-  Values x = fold_const(p, *b->lhs, dims), y = fold_const(p, *b->rhs, dims);
-  if (x.empty() || y.empty() || (x.size() != y.size() && x.size() != 1 && y.size() != 1)) return {};
-  Values out(std::max(x.size(), y.size()));
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    const double a = x[x.size() == 1 ? 0 : k], c = y[y.size() == 1 ? 0 : k];
-    out[k] = b->op == ast::BinaryOp::add   ? a + c
-             : b->op == ast::BinaryOp::sub ? a - c
-             : b->op == ast::BinaryOp::mul ? a * c
-                                           : a / c;
-  }
-  return out;
-}
-
-const ast::Expr* domain_value(const ast::Program& p, const char* key) {
-  if (!p.domain) return nullptr;
-  for (const auto& e : p.domain->entries)
-    if (e.key.name == key) return e.value.get();
-  return nullptr;
-}
-
-/// False when the skin folds at compile time and is not positive: the smallest grid cell width
-/// (the runtime's (max - min) / floor((max - min) / cell)) minus the largest radius.
-bool skin_may_be_positive(const ast::Program& p, const std::vector<const ast::Expr*>& radii) {
-  const int dims = p.dimensions;
-  const ast::Expr *lo = domain_value(p, "min"), *hi = domain_value(p, "max"),
-                  *cell = domain_value(p, "cell");
-  if (!lo || !hi || !cell) return true;
-  auto axes = [&](const ast::Expr& e) {
-    std::vector<double> v = fold_const(p, e, dims);
-    if (v.size() == 1) v.assign(dims, v[0]);
-    return v;
-  };
-  const std::vector<double> a = axes(*lo), b = axes(*hi), c = axes(*cell);
-  if (a.size() != std::size_t(dims) || b.size() != a.size() || c.size() != a.size()) return true;
-  double width = std::numeric_limits<double>::infinity(), cell_min = width;
-  for (int k = 0; k < dims; ++k) {
-    const double cells = std::max(1.0, std::floor((b[k] - a[k]) / c[k] + 1e-9));
-    width = std::min(width, (b[k] - a[k]) / cells);
-    cell_min = std::min(cell_min, c[k]);
-  }
-  double reach = 0.0;
-  for (const ast::Expr* r : radii) {
-    const std::vector<double> v = r ? fold_const(p, *r, dims) : std::vector<double>{cell_min};
-    if (v.size() != 1) return true;
-    reach = std::max(reach, v[0]);
-  }
-  return width - reach > 0.0;
-}
-
-}  // namespace
-
-std::string verlet_reach(const Gen& g) {
-  const auto& lp = g.lp;
-  if (!g.opt.verlet || !lp.fused || !lp.writes_r || !lp.has_pairs) return "";
-  std::vector<std::string> radii;
-  std::vector<const ast::Expr*> exprs;  // nullptr: `within cell`
-  for (const auto& st : lp.stages) {
-    const auto* l = std::get_if<Loop>(&st);
-    if (!l || l->kind != LoopKind::cells) continue;
-    for (const auto& s : l->sums) {
-      const auto& in = g.p.pair_instances.at(s.instance);
-      std::string text;
-      if (in.within_kind == ast::WithinKind::cell) {
-        text = cell_extreme(g, "min");
-        exprs.push_back(nullptr);
-      } else if (in.within_kind == ast::WithinKind::expr && in.within &&
-                 in.within->type.locality <= Locality::param) {
-        text = g.ex.emit(*in.within, ExprContext{});
-        exprs.push_back(in.within.get());
-      } else {
-        return "";  // a radius that changes during the run or per pair: no common bound
-      }
-      if (std::find(radii.begin(), radii.end(), text) == radii.end()) radii.push_back(text);
-    }
-  }
-  if (radii.empty() || !skin_may_be_positive(g.p, exprs)) return "";
-  std::string reach = radii[0];
-  for (std::size_t k = 1; k < radii.size(); ++k)
-    reach = fmt::format("nrt::max({}, {})", reach, radii[k]);
-  return reach;
-}
-
-namespace {
 
 /// Emits one Loop stage.
 class LoopWriter {
@@ -398,7 +275,6 @@ class LoopWriter {
 
   void sums() {
     Writer& w = g_.w;
-    bool need_n = false, need_d = loop_.kind == LoopKind::cells;
     for (const auto& s : loop_.sums) {
       if (ring_)
         w.line(fmt::format("auto& {} = A{}[i];", g_.ex.sum_local(s.id), s.id));
@@ -408,12 +284,59 @@ class LoopWriter {
       else
         w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
                            zero_of(g_, s.type)));
-      need_n = need_n || instance_uses(g_.p, inst(s), "n_ij");
-      need_d = need_d || need_n || instance_uses(g_.p, inst(s), "d_ij");
     }
+    std::vector<const lower::PairSum*> all, everywhere;
+    for (const auto& s : loop_.sums) all.push_back(&s);
     const std::string guard = guard_text();
-    if (!guard.empty())
+    const std::string some = guard.empty() ? sum_guard_text(everywhere) : "";
+    if (!guard.empty()) {
       w.open(fmt::format("if ({}) {{  // the sums are used only where this holds", guard));
+      candidates(all);
+      w.close();
+    } else if (!some.empty()) {
+      w.open(fmt::format("if ({}) {{  // every sum of the pass", some));
+      candidates(all);
+      w.close();
+      w.open("else {  // elsewhere only the sums used there");
+      candidates(everywhere);
+      w.close();
+    } else {
+      candidates(all);
+    }
+    for (const auto& s : loop_.sums)
+      if (s.stored && !ring_)
+        w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
+  }
+
+  /// When the pass has sums needed only where one condition holds (PairSum::guard, the same
+  /// text for all of them) and others needed everywhere, the condition; `everywhere` gets the
+  /// others. "" when there is no such split (or in lanes or the MPI ring).
+  std::string sum_guard_text(std::vector<const lower::PairSum*>& everywhere) const {
+    if (ring_ || split_) return "";
+    ExprContext c;
+    c.where = Where::particle;
+    std::string text;
+    for (const auto& s : loop_.sums) {
+      if (!s.guard) {
+        everywhere.push_back(&s);
+        continue;
+      }
+      const std::string t = g_.ex.emit(*s.guard, c);
+      if (!text.empty() && t != text) return "";
+      text = t;
+    }
+    return text;  // "" when no sum has a guard
+  }
+
+  /// The loop over the candidates j of i accumulating the sums `active` (and recording the
+  /// pair list when this pass builds it).
+  void candidates(const std::vector<const lower::PairSum*>& active) {
+    Writer& w = g_.w;
+    bool need_n = false, need_d = loop_.kind == LoopKind::cells;
+    for (const auto* s : active) {
+      need_n = need_n || instance_uses(g_.p, inst(*s), "n_ij");
+      need_d = need_d || need_n || instance_uses(g_.p, inst(*s), "d_ij");
+    }
     if (ring_) {
       w.open("for (std::int64_t j = 0; j < b.count; ++j) {");
     } else {
@@ -427,34 +350,32 @@ class LoopWriter {
       w.line("list_i[kept < list_last ? kept : list_last] = j;  // kept only if within list_reach");
       w.line("kept += d2 < list_reach2 ? 1 : 0;");
     }
-    if (loop_.kind == LoopKind::cells) w.line("if (!(d2 < reach2)) continue;");
-    if (need_d) w.line("const double d_ij = std::sqrt(d2);");
+    if (loop_.kind == LoopKind::cells && !active.empty()) w.line("if (!(d2 < reach2)) continue;");
+    if (need_d && !active.empty()) w.line("const double d_ij = std::sqrt(d2);");
     if (need_n) w.line("const V n_ij = d_ij > 0.0 ? r_ij / d_ij : V{};");
+    active_ = &active;
     // Consecutive sums with the same condition share one test (and the compiler their
     // common subexpressions, e.g. a kernel gradient).
-    for (std::size_t k = 0; k < loop_.sums.size();) {
-      const std::string cond = condition(loop_.sums[k]);
+    for (std::size_t k = 0; k < active.size();) {
+      const std::string cond = condition(*active[k]);
       std::size_t end = k + 1;
-      while (end < loop_.sums.size() && condition(loop_.sums[end]) == cond) ++end;
+      while (end < active.size() && condition(*active[end]) == cond) ++end;
       if (end == k + 1) {
-        sum_body(loop_.sums[k], cond);
+        sum_body(*active[k], cond);
       } else if (lets_agree(k, end)) {
         shared_body(k, end, cond);
       } else {
         w.open(cond.empty() ? "{" : "if (" + cond + ") {");
-        for (std::size_t m = k; m < end; ++m) sum_body(loop_.sums[m], "");
+        for (std::size_t m = k; m < end; ++m) sum_body(*active[m], "");
         w.close();
       }
       k = end;
     }
+    active_ = nullptr;
     if (ring_)
       w.close();
     else
       close_candidates();
-    if (!guard.empty()) w.close();
-    for (const auto& s : loop_.sums)
-      if (s.stored && !ring_)
-        w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
   }
 
   /// The condition under which the neighbour loop runs at i (Loop::guard), or "" (always): not
@@ -569,7 +490,7 @@ class LoopWriter {
   bool lets_agree(std::size_t k, std::size_t end) const {
     std::map<std::string, std::string> seen;  // let name -> its definition
     for (std::size_t m = k; m < end; ++m)
-      for (const auto& l : inst(loop_.sums[m]).lets) {
+      for (const auto& l : inst(*(*active_)[m]).lets) {
         auto [it, fresh] = seen.emplace(g_.ex.let(l.symbol), let_text(l));
         if (!fresh && it->second != let_text(l)) return false;
       }
@@ -582,7 +503,7 @@ class LoopWriter {
     std::string names;
     for (std::size_t m = k; m < end; ++m)
       names += (m > k ? ", " : "") +
-               comment_text(inst(loop_.sums[m]).call ? inst(loop_.sums[m]).call->callee : "pair");
+               comment_text(inst(*(*active_)[m]).call ? inst(*(*active_)[m]).call->callee : "pair");
     w.open(fmt::format("{}{{  // {} (shared lets computed once)",
                        cond.empty() ? "" : "if (" + cond + ") ", names));
     std::set<std::string> done;
@@ -590,7 +511,7 @@ class LoopWriter {
     c.where = Where::pair;
     c.at_j = at_j_;
     for (std::size_t m = k; m < end; ++m) {
-      const auto& s = loop_.sums[m];
+      const auto& s = *(*active_)[m];
       const auto& in = inst(s);
       g_.line_directive(in.sum ? in.sum->range : SourceRange{});
       for (const auto& l : in.lets)
@@ -682,6 +603,7 @@ class LoopWriter {
   int scalar_ = -1;     ///< the ring: the scalar field sent with r (-1: none)
   std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
   const std::map<int, std::string>* at_j_ = nullptr;
+  const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums
 };
 
 void write_global(Gen& g, const lower::GlobalSet& gs) {

@@ -45,6 +45,11 @@ struct PairSum {
   const ast::Call* call = nullptr;
   Type type;            ///< the sum's value type (shape of the summand)
   bool stored = false;  ///< kept in a scratch array (read by a later stage)
+  /// When set, this sum is needed only at particles where this per-particle condition holds:
+  /// its one user is an equation with this `where`, the sum is not stored, and the condition
+  /// uses no pair sum and reads nothing its loop writes. The code generator may leave the sum
+  /// out of the neighbour loop at the other particles (results unchanged, bit for bit).
+  const ast::Expr* guard = nullptr;
 };
 
 enum class LoopKind : std::uint8_t { plain, cells, all_pairs };

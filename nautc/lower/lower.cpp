@@ -353,7 +353,7 @@ class Lowerer {
   }
 
   void append(const Assign& a, const Hoisted& h, LoopKind kind) {
-    if (!can_fuse(a, h, kind)) {
+    if (!can_fuse(a, h, kind) || plain_prefix_blocks_later(a, h)) {
       close_loop();
       open_.emplace();
     }
@@ -364,6 +364,7 @@ class Lowerer {
       s.instance = c->instance;
       s.call = c;
       s.type = instance_of(*c)->result;
+      if (a.eq->where && !contains_pair(*a.eq->where)) s.guard = a.eq->where.get();
       open_->sums.push_back(s);
       out_.sums.emplace(c, lower::SumRef{s.id, false});
     }
@@ -374,6 +375,50 @@ class Lowerer {
     // Writing r confines the particles at once (wrap/reflect/remove): later equations must see
     // the confined positions, so the loop ends here.
     if (a.kind == TargetKind::position) close_loop();
+  }
+
+  /// True when the open loop has only per-particle equations so far, `a` brings the first pair
+  /// sums, and a later equation's sums (before the loop would end anyway) read what that plain
+  /// prefix writes: then the prefix runs as its own loop first, so that `a` and the later
+  /// equation can share one neighbour pass (the dam break's eos before continuity, momentum
+  /// and xsph). Splitting a loop never changes results: the sums of `a` read nothing the
+  /// prefix writes (can_fuse), and every equation still runs after the ones before it.
+  bool plain_prefix_blocks_later(const Assign& a, const Hoisted& h) const {
+    if (!open_ || !open_->sums.empty() || h.sums.empty() || !p_.step) return false;
+    const auto& eqs = p_.step->equations;
+    for (std::size_t k = static_cast<std::size_t>(a.index) + 1; k < eqs.size(); ++k) {
+      const ast::Equation& eq = eqs[k];
+      const int target = p_.find(eq.lhs.name);
+      if (target < 0 || !is_particle_symbol(p_, target) || eq.lhs.name == "dt") return false;
+      if ((eq.rhs && contains_reduction(*eq.rhs)) || (eq.where && contains_reduction(*eq.where)))
+        return false;
+      Access later;
+      if (eq.rhs) collect_pair_reads(*eq.rhs, later);
+      if (eq.where) collect_pair_reads(*eq.where, later);
+      for (int w : open_writes_)
+        if (later.reads(w)) return true;
+      // The loop of `a` ends at this equation anyway: it writes what a sum of `a` reads at j,
+      // or it moves the particles.
+      if (h.sum_reads.at_j.count(target) || target == out_.r_symbol) return false;
+    }
+    return false;
+  }
+
+  static bool contains_reduction(const Expr& e) {
+    if (const auto* c = std::get_if<Call>(&e.node); c && c->kind == CallKind::reduction)
+      return true;
+    bool found = false;
+    for_each_child(e, [&](const Expr& ch) { found = found || contains_reduction(ch); });
+    return found;
+  }
+
+  /// What the pair sums called in `e` read (their instances' lets, radii and summands).
+  void collect_pair_reads(const Expr& e, Access& a) const {
+    if (const auto* c = std::get_if<Call>(&e.node); c && c->kind == CallKind::pair) {
+      if (const auto* inst = instance_of(*c)) collect_instance_reads(*inst, a);
+      return;
+    }
+    for_each_child(e, [&](const Expr& ch) { collect_pair_reads(ch, a); });
   }
 
   /// The open loop's equation `eq` uses pair sums of the loop: its `where` must be the loop's
@@ -392,14 +437,20 @@ class Lowerer {
     const Expr* g = guard_ok_ ? guard_ : nullptr;
     guard_ = nullptr;
     guard_ok_ = true;
-    if (!g) return nullptr;
-    Access reads;
-    collect_reads(*g, reads);
-    for (int w : open_writes_)
-      if (reads.reads(w) || reads.globals.count(w)) return nullptr;
+    if (!g || !guard_reads_nothing_written(*g)) return nullptr;
     for (const auto& s : open_->sums)
       if (s.stored) return nullptr;
     return g;
+  }
+
+  /// A condition evaluated before the open loop's neighbour pass at i sees what its equation's
+  /// `where` would see only when no equation of the loop writes what it reads.
+  bool guard_reads_nothing_written(const Expr& g) const {
+    Access reads;
+    collect_reads(g, reads);
+    for (int w : open_writes_)
+      if (reads.reads(w) || reads.globals.count(w)) return false;
+    return true;
   }
 
   /// A loop that only fills scratch arrays with pair sums (for reductions), one per kind.
@@ -448,6 +499,8 @@ class Lowerer {
     const Expr* guard = take_guard();
     Loop loop = std::move(*open_);
     loop.guard = loop.sums.empty() ? nullptr : guard;
+    for (auto& s : loop.sums)
+      if (s.guard && !guard_reads_nothing_written(*s.guard)) s.guard = nullptr;
     open_.reset();
     Access reads = std::move(open_sum_reads_);
     open_sum_reads_ = Access{};

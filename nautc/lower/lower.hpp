@@ -10,7 +10,10 @@
 ///   - with fusion on, consecutive per-particle equations share one loop, and their pair sums
 ///     share one neighbour pass, only when no equation of the loop writes what a pair sum of the
 ///     loop reads and no pair sum reads at j what the loop writes (results are identical to the
-///     unfused program, bit for bit); reductions and global equations end a loop;
+///     unfused program, bit for bit); reductions and global equations end a loop; per-particle
+///     equations before a loop's first pair sum run as a loop of their own when a later sum
+///     that could otherwise join the pass reads what they write (one pass instead of two);
+///   - `PairSum::guard` is set when a sum's only user has a `where` the pass can test first;
 ///   - an equation writing `r` ends its loop and a Rebuild stage follows it (later equations see
 ///     confined positions; the next pair pass sees a rebuilt cell list); `Loop::refresh` lists
 ///     the fields read at j whose ghost copies may be stale;

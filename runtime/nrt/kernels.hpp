@@ -5,6 +5,8 @@
 /// (the original's convention); W = C_Dim / h^Dim * f(q) and W = dW = 0 for d >= R.
 /// Guarantees: every kernel integrates to 1 over its support in its dimension (tested to 1e-6 in
 /// 1-D, 2-D and 3-D); dw is the exact derivative of w (tested against finite differences).
+/// Each form multiplies by ih = 1/h = 2/R instead of dividing by h: for a constant R (a `const`
+/// radius) the compiler folds ih, so W and dW cost no division per pair.
 /// The families (f(q), constants C_1 / C_2 / C_3):
 ///   quadratic    3/16 q^2 - 3/4 q + 3/4                       1, 2/pi, 5/(4 pi)
 ///   cubic        1 - 3/2 q^2 + 3/4 q^3 (q<1), (2-q)^3/4        2/3, 10/(7 pi), 1/pi
@@ -33,6 +35,14 @@ constexpr double inv_pow(double x) {
   if constexpr (Dim == 2) return i * i;
   if constexpr (Dim == 3) return i * i * i;
 }
+/// i^Dim (i = 1/h: the kernels' normalisation).
+template <int Dim>
+constexpr double pow_of(double i) {
+  static_assert(Dim >= 1 && Dim <= 3, "kernels exist for 1, 2 and 3 dimensions");
+  if constexpr (Dim == 1) return i;
+  if constexpr (Dim == 2) return i * i;
+  if constexpr (Dim == 3) return i * i * i;
+}
 template <int Dim>
 constexpr double pick(double c1, double c2, double c3) {
   return Dim == 1 ? c1 : Dim == 2 ? c2 : c3;
@@ -43,14 +53,14 @@ template <int Dim>
 struct quadratic {
   static constexpr double c = detail::pick<Dim>(1.0, 2.0 / detail::pi, 5.0 / (4.0 * detail::pi));
   static double w(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
-    return c * detail::inv_pow<Dim>(h) * (0.1875 * q * q - 0.75 * q + 0.75);
+    return c * detail::pow_of<Dim>(ih) * (0.1875 * q * q - 0.75 * q + 0.75);
   }
   static double dw(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
-    return c * detail::inv_pow<Dim>(h) * (0.375 * q - 0.75) / h;
+    return c * detail::pow_of<Dim>(ih) * ih * (0.375 * q - 0.75);
   }
 };
 
@@ -59,17 +69,17 @@ struct cubic {
   static constexpr double c =
       detail::pick<Dim>(2.0 / 3.0, 10.0 / (7.0 * detail::pi), 1.0 / detail::pi);
   static double w(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
     const double f =
         q < 1.0 ? 1.0 - 1.5 * q * q + 0.75 * q * q * q : 0.25 * (2.0 - q) * (2.0 - q) * (2.0 - q);
-    return c * detail::inv_pow<Dim>(h) * f;
+    return c * detail::pow_of<Dim>(ih) * f;
   }
   static double dw(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
     const double f = q < 1.0 ? -3.0 * q + 2.25 * q * q : -0.75 * (2.0 - q) * (2.0 - q);
-    return c * detail::inv_pow<Dim>(h) * f / h;
+    return c * detail::pow_of<Dim>(ih) * ih * f;
   }
 };
 
@@ -78,16 +88,16 @@ struct wendland_c2 {
   static constexpr double c =
       detail::pick<Dim>(0.75, 7.0 / (4.0 * detail::pi), 21.0 / (16.0 * detail::pi));
   static double w(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q, u2 = u * u;
-    return c * detail::inv_pow<Dim>(h) * u2 * u2 * (2.0 * q + 1.0);
+    return c * detail::pow_of<Dim>(ih) * u2 * u2 * (2.0 * q + 1.0);
   }
   static double dw(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q;
-    return c * detail::inv_pow<Dim>(h) * (-5.0 * q * u * u * u) / h;
+    return c * detail::pow_of<Dim>(ih) * ih * (-5.0 * q * u * u * u);
   }
 };
 
@@ -96,17 +106,17 @@ struct wendland_c4 {
   static constexpr double c =
       detail::pick<Dim>(27.0 / 32.0, 9.0 / (4.0 * detail::pi), 495.0 / (256.0 * detail::pi));
   static double w(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q, u3 = u * u * u;
-    return c * detail::inv_pow<Dim>(h) * u3 * u3 * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
+    return c * detail::pow_of<Dim>(ih) * u3 * u3 * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
   }
   static double dw(double d, double R) {
     // d/dq [u^6 p(q)] = u^5 (u p' - 3 p) = -(14/3) q (1 + 5q/2) u^5, u = 1 - q/2
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q, u5 = u * u * u * u * u;
-    return c * detail::inv_pow<Dim>(h) * (-14.0 / 3.0 * q * (1.0 + 2.5 * q) * u5) / h;
+    return c * detail::pow_of<Dim>(ih) * ih * (-14.0 / 3.0 * q * (1.0 + 2.5 * q) * u5);
   }
 };
 
@@ -115,22 +125,22 @@ struct quintic {
   static constexpr double c =
       detail::pick<Dim>(1.0 / 80.0, 63.0 / (1912.0 * detail::pi), 9.0 / (320.0 * detail::pi));
   static double w(double d, double R) {
-    const double h = 0.5 * R, s = 1.5 * d / h;
+    const double ih = 2.0 / R, s = 1.5 * d * ih;
     if (s >= 3.0) return 0.0;
     auto p5 = [](double x) { return x * x * x * x * x; };
     double f = p5(3.0 - s);
     if (s < 2.0) f -= 6.0 * p5(2.0 - s);
     if (s < 1.0) f += 15.0 * p5(1.0 - s);
-    return c * detail::inv_pow<Dim>(h) * f;
+    return c * detail::pow_of<Dim>(ih) * f;
   }
   static double dw(double d, double R) {
-    const double h = 0.5 * R, s = 1.5 * d / h;
+    const double ih = 2.0 / R, s = 1.5 * d * ih;
     if (s >= 3.0) return 0.0;
     auto p4 = [](double x) { return x * x * x * x; };
     double f = -5.0 * p4(3.0 - s);
     if (s < 2.0) f += 30.0 * p4(2.0 - s);
     if (s < 1.0) f -= 75.0 * p4(1.0 - s);
-    return c * detail::inv_pow<Dim>(h) * f * 1.5 / h;
+    return c * detail::pow_of<Dim>(ih) * ih * (f * 1.5);
   }
 };
 
@@ -140,14 +150,14 @@ struct gaussian {
   static constexpr double c =
       detail::pick<Dim>(0.56684111606506973695, 0.32424870843767355606, 0.18824876908464953375);
   static double w(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
-    return c * detail::inv_pow<Dim>(h) * std::exp(-q * q);
+    return c * detail::pow_of<Dim>(ih) * std::exp(-q * q);
   }
   static double dw(double d, double R) {
-    const double h = 0.5 * R, q = d / h;
+    const double ih = 2.0 / R, q = d * ih;
     if (q >= 2.0) return 0.0;
-    return c * detail::inv_pow<Dim>(h) * (-2.0 * q * std::exp(-q * q)) / h;
+    return c * detail::pow_of<Dim>(ih) * ih * (-2.0 * q * std::exp(-q * q));
   }
 };
 

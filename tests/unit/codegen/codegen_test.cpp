@@ -336,6 +336,95 @@ TEST(Codegen, PairSumsOnlyWhereEveryUserNeedsThem) {
   EXPECT_THAT(written.generate(), Not(HasSubstr(guard_note)));
 }
 
+/// The stages of `lp` as a string: P a plain loop, C<k> a neighbour pass with k sums, each
+/// followed by its equation count, e.g. "P1 C2:2".
+std::string loop_shapes(const lower::LoopProgram& lp) {
+  std::string out;
+  for (const auto& st : lp.stages)
+    if (const auto* l = std::get_if<lower::Loop>(&st)) {
+      if (!out.empty()) out += ' ';
+      out += l->kind == lower::LoopKind::plain ? "P" : "C" + std::to_string(l->sums.size()) + ":";
+      out += std::to_string(l->body.size());
+    }
+  return out;
+}
+
+/// A per-particle equation before the first pair sum of a loop runs as its own loop when a
+/// later sum reads it at j, so that the sums share one neighbour pass (the dam break's eos
+/// before continuity, momentum and xsph); otherwise it stays fused with the pass.
+TEST(Codegen, PlainPrefixRunsFirstWhenALaterSumReadsIt) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("rho");
+  f.b.field("p");
+  f.b.field("c");
+  f.b.field("a");
+  f.b.eq("p", B::mul(B::num(2), f.b.name("rho")));                              // reads only rho
+  f.b.eq("c", f.b.pair(B::mul(f.b.at("m", Side::j), f.b.at("rho", Side::j))));  // no p
+  f.b.eq("a", f.b.pair(f.b.at("p", Side::j)));                                  // p at j
+  (void)f.generate();
+  EXPECT_EQ(loop_shapes(f.lp), "P1 C2:2");
+
+  Fixture alone;  // nothing later reads p: one loop, as before
+  alone.b.field("m");
+  alone.b.field("rho");
+  alone.b.field("p");
+  alone.b.field("c");
+  alone.b.eq("p", B::mul(B::num(2), alone.b.name("rho")));
+  alone.b.eq("c", alone.b.pair(alone.b.at("m", Side::j)));
+  (void)alone.generate();
+  EXPECT_EQ(loop_shapes(alone.lp), "C1:2");
+
+  Fixture blocked;  // the later sum is in another loop anyway (m is written between): no split
+  blocked.b.field("m");
+  blocked.b.field("p");
+  blocked.b.field("c");
+  blocked.b.field("a");
+  blocked.b.eq("p", B::num(1));
+  blocked.b.eq("c", blocked.b.pair(blocked.b.at("m", Side::j)));
+  blocked.b.eq("m", B::num(2));
+  blocked.b.eq("a", blocked.b.pair(blocked.b.at("p", Side::j)));
+  (void)blocked.generate();
+  EXPECT_EQ(loop_shapes(blocked.lp), "C1:2 C1:2");
+}
+
+/// In a pass whose sums have different users, a sum whose user has a `where` is accumulated
+/// only where it holds: the pass has two candidate loops, all sums under the condition and the
+/// others elsewhere.
+TEST(Codegen, SumsOfAGuardedEquationOnlyWhereItHolds) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("c");
+  f.b.field("a");
+  f.b.eq("c", f.b.pair(f.b.at("m", Side::j)));
+  f.b.eq("a", f.b.pair(B::mul(f.b.at("m", Side::j), f.b.at("m", Side::j))), people(f.b));
+  const std::string cpp = f.generate();
+  EXPECT_EQ(loop_shapes(f.lp), "C2:2");
+  for (const auto& st : f.lp.stages)
+    if (const auto* l = std::get_if<lower::Loop>(&st); l && l->sums.size() == 2) {
+      EXPECT_EQ(l->guard, nullptr);
+      EXPECT_EQ(l->sums[0].guard, nullptr);
+      EXPECT_NE(l->sums[1].guard, nullptr);
+    }
+  const auto all =
+      cpp.find("if ((static_cast<double>(P.gid[i]) == 1.0)) {  // every sum of the pass");
+  const auto rest = cpp.find("else {  // elsewhere only the sums used there");
+  ASSERT_NE(all, std::string::npos);
+  ASSERT_NE(rest, std::string::npos);
+  EXPECT_LT(all, rest);
+  EXPECT_EQ(count_of(cpp, "s1 += "), 1u);  // a's sum: only under the condition
+  EXPECT_EQ(count_of(cpp, "s0 += "), 2u);  // c's sum: in both
+
+  Fixture written;  // the condition reads what the loop writes before a's sums: no split
+  written.b.field("m");
+  written.b.field("c");
+  written.b.field("a");
+  written.b.eq("c", written.b.pair(written.b.at("m", Side::j)));
+  written.b.eq("a", written.b.pair(written.b.at("m", Side::j)),
+               B::bin(ast::BinaryOp::gt, written.b.name("c"), B::num(0)));
+  EXPECT_THAT(written.generate(), Not(HasSubstr("every sum of the pass")));
+}
+
 /// Neighbour passes between two position updates share one pair list (the first records it),
 /// a lone pass scans its cells.
 TEST(Codegen, NeighbourPassesBetweenPositionUpdatesShareAPairList) {
