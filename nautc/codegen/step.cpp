@@ -136,7 +136,8 @@ class LoopWriter {
   /// MPI: the ring pass. Every rank's block of r and one scalar visits every rank; each sum
   /// accumulates its terms per particle in a compensated sum (A<id>), so the result does not
   /// depend (to the last bit, nearly always) on the order the blocks arrive in. The own block
-  /// holds i itself: `d2 > 0` stands for j != i.
+  /// (`b.own`) holds i itself at index i: j != i is tested there only, so a particle at the same
+  /// position as i on another rank counts as it does serially.
   void ring() {
     Writer& w = g_.w;
     const int d = g_.p.dimensions;
@@ -438,7 +439,7 @@ class LoopWriter {
     std::string cond;
     if (in.within_kind == ast::WithinKind::all) {
       if (split_) return "";  // the loop skips j == i
-      cond = ring_ ? "d2 > 0.0" : "j != i";
+      cond = ring_ ? "!b.own || j != i" : "j != i";
     } else if (auto it = radius_.find(s.id); it != radius_.end()) {
       cond = "d_ij > 0.0 && d_ij < " + it->second;
     } else {

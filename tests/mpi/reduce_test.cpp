@@ -126,6 +126,7 @@ TEST(Reduce, RingPassVisitsEveryBlockOnce) {
   double mass = 0;
   nrt::mpi::ring_pass<2>(c, r.data(), m.data(), n, [&](const nrt::mpi::Block<2>& b) {
     ++seen[b.origin];
+    EXPECT_EQ(b.own, b.origin == c.rank);
     EXPECT_EQ(b.count, 3 + b.origin);
     for (std::int64_t k = 0; k < b.count; ++k) {
       EXPECT_EQ(b.r[k][0], b.origin);

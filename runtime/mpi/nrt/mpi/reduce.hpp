@@ -177,6 +177,7 @@ struct Block {
   std::int64_t count = 0;
   const Vec<D>* r = nullptr;
   const double* m = nullptr;
+  bool own = false;  ///< this rank's own block: index j is particle j of this rank (j == i is i)
 };
 
 void ring_shift(const Comm& c, const std::vector<double>& out, std::vector<double>& in,
@@ -208,7 +209,7 @@ void ring_pass(const Comm& c, const Vec<D>* r, const double* m, int n, F&& f) {
       std::memcpy(&br[k], &cur[static_cast<std::size_t>(k) * w], sizeof(Vec<D>));
       bm[k] = cur[static_cast<std::size_t>(k) * w + D];
     }
-    f(Block<D>{origin, count, br.data(), bm.data()});
+    f(Block<D>{origin, count, br.data(), bm.data(), hop == 0});
     if (!req.empty()) MPI_Waitall(static_cast<int>(req.size()), req.data(), MPI_STATUSES_IGNORE);
     cur.swap(next);
   }
