@@ -103,12 +103,12 @@ class Neighbours {
 
   std::vector<int> cell_;              // cell of each real particle (sorted order after sort)
   std::vector<int> perm_;              // sort permutation
-  std::vector<int> range_;             // 2 * cells_total: begin, end of every cell
+  std::vector<int> range_;             // 2 * cells_total: begin, end of every cell (the
+                                       // counting sort's scratch in sort())
   std::vector<std::uint8_t> padding_;  // 1 for the cells of the padding layer
-  std::vector<int> cell_tmp_;
   std::vector<std::uint8_t> face_, face_tmp_;  // per particle: 2 bits per axis, low / high layer
+                                               // (empty when every axis is cut-off)
   unsigned face_mask_ = 0;                     // the bits of non-cutoff axes
-  std::vector<int> count_;                     // counting-sort scratch, cells_total + 1
   std::vector<GhostSource> ghosts_;
   std::vector<int> ghost_cell_;          // padding cell of each ghost (build order, then sorted)
   std::vector<std::uint32_t> ghost_op_;  // per axis 2 bits: 0 none, 1 low face, 2 high face

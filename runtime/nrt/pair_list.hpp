@@ -10,10 +10,15 @@
 /// exactly the j of the cell loop of i with |r_j - r_i|^2 < reach2 (j == i included), in the
 /// cell loop's order (stencil offset, then index in the cell). A pass that reads them with its
 /// own reach test (reach <= the list's) therefore sums the same terms in the same order as the
-/// cell loop: results are bit-identical to scanning the cells. Storage is a fixed number of
-/// slots per particle, grown (and the list rebuilt) when a particle has more candidates.
+/// cell loop: results are bit-identical to scanning the cells.
+/// Storage: build() packs the entries (compressed rows: 32-bit indices, one 32-bit offset per
+/// particle, the entry array sized to the count with 1/16 headroom, never doubled); a pass that
+/// records its candidates as it scans the cells (start / slots_of / set_count / complete) uses
+/// a fixed number of slots per particle, grown (and the list rebuilt) when a particle has more.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "nrt/tensor.hpp"
@@ -22,78 +27,160 @@ namespace nrt {
 
 class PairList {
  public:
+  /// Packs the candidates of every particle. One pass when the previous build had the same n
+  /// (a Verlet rebuild): each chunk of particles writes into a region sized from its previous
+  /// count (+1/16; +1/8 after an overflow), and the regions are then moved together;
+  /// otherwise, or when a region overflows, a counting pass sets the offsets and a second pass
+  /// fills them. The entries are the same either way.
   template <class NB, class V>
   void build(const NB& nb, const V* r, int n, double reach2) {
+    const bool again = packed_ && n_ == n && !begin_.empty();
     n_ = n;
-    if (slots_ < 8) slots_ = 8;
-    for (;;) {
-      count_.resize(static_cast<std::size_t>(n));
-      index_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(slots_));
-      int most = 0;
-      const int slots = slots_;
-      int* idx = index_.data();
-      int* cnt = count_.data();
-#pragma omp parallel for schedule(static) reduction(max : most) if (n > 4096)
-      for (int i = 0; i < n; ++i) {
-        const int c = fill(nb, r, i, reach2, idx + static_cast<std::size_t>(i) * slots, slots);
-        cnt[i] = c;
-        most = std::max(most, c);
-      }
-      if (most < slots_) return;
-      slots_ = (most + 8) / 8 * 8 + 8;  // room for growth: rebuild with more slots
-    }
+    packed_ = true;
+    std::vector<int>().swap(count_);  // only the recording layout uses it
+    passes_ = 1;
+    if (again && build_in_chunks(nb, r, n, reach2)) return;
+    passes_ = 2;
+    build_counted(nb, r, n, reach2);
   }
-
   // ---- a pass that scans the cells itself records its candidates as it goes ----
   /// Room for n particles at the current slot count (the entries are then written through
   /// slots_of / set_count, with the same branch-free cursor as `fill`).
   void start(int n) {
     n_ = n;
     if (slots_ < 8) slots_ = 8;
-    count_.resize(static_cast<std::size_t>(n));
-    index_.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(slots_));
+    resize_exact(count_, static_cast<std::size_t>(n), 0);
+    resize_exact(begin_, static_cast<std::size_t>(n) + 1, 0);
+    resize_exact(index_, static_cast<std::size_t>(n) * static_cast<std::size_t>(slots_), 0);
+    for (int i = 0; i <= n; ++i) begin_[i] = i * slots_;
+    packed_ = false;
   }
-  int* slots_of(int i) {
-    return index_.data() + static_cast<std::size_t>(i) * slots_;
-  }
-  void set_count(int i, int c) {
-    count_[i] = c;
-  }
+  int* slots_of(int i) { return index_.data() + static_cast<std::size_t>(i) * slots_; }
+  void set_count(int i, int c) { count_[i] = i * slots_ + c; }
   /// True when every particle's candidates fit; otherwise the slot count is raised (the caller
   /// then calls build(), which records them again).
   bool complete() {
+    if (packed_) return true;  // packed by build()
     int most = 0;
-    for (int i = 0; i < n_; ++i) most = std::max(most, count_[i]);
+    for (int i = 0; i < n_; ++i) most = std::max(most, count(i));
     if (most < slots_) return true;
     slots_ = (most + 8) / 8 * 8 + 8;
     return false;
   }
 
-  int begin(int i) const {
-    return i * slots_;
-  }
-  int end(int i) const {
-    return i * slots_ + count_[i];
-  }
-  int at(int k) const {
-    return index_[k];
-  }
-  int slots() const {
-    return slots_;
-  }
-  int count(int i) const {
-    return count_[i];
-  }
-  int size() const {
-    return n_;
+  int begin(int i) const { return begin_[i]; }
+  int end(int i) const { return packed_ ? begin_[i + 1] : count_[i]; }
+  int at(int k) const { return index_[k]; }
+  /// Slots per particle of the recording layout (start / slots_of).
+  int slots() const { return slots_; }
+  int count(int i) const { return end(i) - begin_[i]; }
+  int size() const { return n_; }
+  /// Passes over the cells the last build() took: 1 (one-pass) or 2 (counted; for tests).
+  int passes() const { return passes_; }
+  /// Bytes held (the entries' capacity, the offsets and the recording counts).
+  std::size_t bytes() const {
+    return (index_.capacity() + begin_.capacity() + count_.capacity()) * sizeof(int);
   }
 
  private:
-  /// Writes the candidates of i into out[0, slots) without a branch on the distance (a slot is
-  /// written for every candidate, the cursor advances only for the kept ones; writes past the
-  /// last slot land in it). Returns the number kept (valid only when < slots).
+  static constexpr int chunk = 2048;  ///< particles per region of the one-pass build
+
+  /// The two-pass build: counts, offsets, then the entries at their offsets.
   template <class NB, class V>
-  static int fill(const NB& nb, const V* r, int i, double reach2, int* out, int slots) {
+  void build_counted(const NB& nb, const V* r, int n, double reach2) {
+    resize_exact(begin_, static_cast<std::size_t>(n) + 1, 0);
+    int* off = begin_.data();
+    off[0] = 0;
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2);
+    for (int i = 0; i < n; ++i) off[i + 1] += off[i];
+    const std::size_t total = static_cast<std::size_t>(off[n]);
+    resize_exact(index_, total, total / 16);
+    int* idx = index_.data();
+#pragma omp parallel for schedule(static) if (n > 4096)
+    for (int i = 0; i < n; ++i) fill_packed(nb, r, i, reach2, idx + off[i], off[i + 1] - off[i]);
+  }
+
+  /// The one-pass build over chunks of `chunk` particles, each writing from a start sized by the
+  /// previous offsets (begin_, same n). False (nothing usable) when some region overflowed.
+  template <class NB, class V>
+  bool build_in_chunks(const NB& nb, const V* r, int n, double reach2) {
+    const int chunks = (n + chunk - 1) / chunk;
+    std::vector<std::size_t> start(static_cast<std::size_t>(chunks) + 1, 0);
+    for (int t = 0; t < chunks; ++t) {
+      const int a = t * chunk, b = std::min(n, a + chunk);
+      const std::size_t before = static_cast<std::size_t>(begin_[b] - begin_[a]);
+      start[t + 1] = start[t] + before + (before >> slack_shift_) + 16;
+    }
+    if (start[chunks] > static_cast<std::size_t>(INT32_MAX)) return false;
+    resize_exact(index_, start[chunks], 0);
+    int* idx = index_.data();
+    int* cnt = begin_.data() + 1;  // counts first, offsets after the pass
+    int overflow = 0;
+#pragma omp parallel for schedule(static) reduction(| : overflow) if (n > 4096)
+    for (int t = 0; t < chunks; ++t) {
+      const int a = t * chunk, b = std::min(n, a + chunk);
+      int* out = idx + start[t];
+      const int room = static_cast<int>(start[t + 1] - start[t]);
+      int used = 0;
+      for (int i = a; i < b; ++i) {
+        const int c = fill_bounded(nb, r, i, reach2, out + used, room - used);
+        cnt[i] = c;
+        used += c;
+        if (used > room) {
+          overflow = 1;
+          break;
+        }
+      }
+    }
+    if (overflow != 0) {
+      if (slack_shift_ > 3) --slack_shift_;  // more room next time: 1/8 instead of 1/16
+      return false;
+    }
+    begin_[0] = 0;
+    for (int i = 0; i < n; ++i) begin_[i + 1] += begin_[i];
+    for (int t = 0; t < chunks; ++t) {  // regions moved down to their offsets, in order
+      const int a = t * chunk, b = std::min(n, a + chunk);
+      const std::size_t to = static_cast<std::size_t>(begin_[a]);
+      const std::size_t count = static_cast<std::size_t>(begin_[b] - begin_[a]);
+      if (to != start[t] && count > 0) std::memmove(idx + to, idx + start[t], count * sizeof(int));
+    }
+    index_.resize(static_cast<std::size_t>(begin_[n]));
+    return true;
+  }
+
+  /// The candidates of i written into out[0, room) (branch-free; a candidate past the room
+  /// goes to a dummy). Returns their number (> room: overflowed).
+  template <class NB, class V>
+  static int fill_bounded(const NB& nb, const V* r, int i, double reach2, int* out, int room) {
+    const V ri = r[i];
+    const int ci = nb.cell_of(i);
+    int c = 0, dummy = 0;
+    for (int o = 0; o < nb.stencil_size(); ++o) {
+      const int cell = ci + nb.stencil(o);
+      for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
+        const V d = r[j] - ri;
+        const bool keep = dot(d, d) < reach2;
+        *(keep && c < room ? out + c : &dummy) = j;
+        c += keep ? 1 : 0;
+      }
+    }
+    return c;
+  }
+
+  /// v.size() == size; when that needs more capacity, the old contents (never needed: every
+  /// caller rewrites them) are freed first and the new capacity is size + room (not doubled).
+  static void resize_exact(std::vector<int>& v, std::size_t size, std::size_t room) {
+    if (size > v.capacity()) {
+      std::vector<int>().swap(v);
+      v.reserve(size + room);
+    }
+    v.resize(size);
+  }
+
+  /// The number of candidates of i within reach2 (branch-free).
+  template <class NB, class V>
+  static int count_within(const NB& nb, const V* r, int i, double reach2) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0;
@@ -101,15 +188,36 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        out[std::min(c, slots - 1)] = j;
         c += dot(d, d) < reach2 ? 1 : 0;
       }
     }
     return c;
   }
 
-  int n_ = 0, slots_ = 0;
-  std::vector<int> count_;
+  /// Writes the `count` candidates of i into out[0, count) without a branch on the distance (a
+  /// rejected candidate is written to a dummy; the cursor advances only for the kept ones); the
+  /// cells after the one holding the last candidate are not scanned.
+  template <class NB, class V>
+  static void fill_packed(const NB& nb, const V* r, int i, double reach2, int* out, int count) {
+    const V ri = r[i];
+    const int ci = nb.cell_of(i);
+    int c = 0, dummy = 0;
+    for (int o = 0; o < nb.stencil_size() && c < count; ++o) {  // done once all are found
+      const int cell = ci + nb.stencil(o);
+      for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
+        const V d = r[j] - ri;
+        const bool keep = dot(d, d) < reach2;
+        *(keep && c < count ? out + c : &dummy) = j;
+        c += keep ? 1 : 0;
+      }
+    }
+  }
+
+  int n_ = 0, slots_ = 0, passes_ = 0;
+  int slack_shift_ = 4;     ///< one-pass regions: previous count + count >> slack_shift_ + 16
+  std::vector<int> begin_;  ///< n + 1: first entry of each particle (packed: also the ends)
+  std::vector<int> count_;  ///< recording layout: end entry of each particle
+  bool packed_ = false;
   std::vector<int> index_;
 };
 

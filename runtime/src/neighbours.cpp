@@ -2,6 +2,8 @@
 // 3).
 #include "nrt/neighbours.hpp"
 
+#include <algorithm>
+
 namespace nrt {
 
 template <int D>
@@ -26,7 +28,6 @@ void Neighbours<D>::setup(const Domain<D>& dom) {
     stencil_[o] = off;
   }
   range_.assign(2 * static_cast<std::size_t>(cells_total_), 0);
-  count_.assign(static_cast<std::size_t>(cells_total_) + 1, 0);
   padding_.assign(static_cast<std::size_t>(cells_total_), 0);
   face_mask_ = 0;
   for (int a = 0; a < D; ++a)
@@ -66,41 +67,45 @@ __attribute__((always_inline)) inline int Neighbours<D>::interior_cell(const Vec
 
 template <int D>
 bool Neighbours<D>::sort(const Vec<D>* r, int n) {
-  // The previous build's cells (in the current array order) tell whether anything changed.
-  cell_tmp_.swap(cell_);
-  cell_.resize(n);
-  face_.resize(n);
+  // The previous build's cells (in the current array order) tell whether anything changed; the
+  // new ones overwrite them in place.
   bool changed = !built_ || n != n_;
+  const int before = changed ? 0 : n;
+  const bool faces_used = face_mask_ != 0;  // all cut-off: no ghosts, no face bits kept
+  cell_.resize(n);
+  face_.resize(faces_used ? n : 0);
   n_ = n;
-  int* cnt = count_.data();
-  for (int c = 0; c <= cells_total_; ++c) cnt[c] = 0;
   bool sorted = true;
   int prev = -1;
   for (int i = 0; i < n; ++i) {
     unsigned faces;
     const int c = interior_cell(r[i], faces);
+    changed = changed || (i < before && cell_[i] != c);
     cell_[i] = c;
-    face_[i] = static_cast<std::uint8_t>(faces & face_mask_);
+    if (faces_used) face_[i] = static_cast<std::uint8_t>(faces & face_mask_);
     sorted = sorted && c >= prev;
-    changed = changed || cell_tmp_[i] != c;
     prev = c;
-    ++cnt[c + 1];
   }
   changed_ = changed;
   if (sorted) {
     perm_.clear();
     return false;
   }
+  // Unsorted means some cell changed, so the cell ranges are rebuilt (build_ghosts): their
+  // storage is the counting sort's scratch here.
+  int* cnt = range_.data();  // cells_total + 1 <= 2 cells_total entries
+  std::fill(cnt, cnt + cells_total_ + 1, 0);
+  for (int i = 0; i < n; ++i) ++cnt[cell_[i] + 1];
   for (int c = 0; c < cells_total_; ++c) cnt[c + 1] += cnt[c];
   perm_.resize(n);
   for (int i = 0; i < n; ++i) perm_[cnt[cell_[i]]++] = i;
-  cell_tmp_.swap(cell_);
-  cell_.resize(n);
-  face_tmp_.swap(face_);
-  face_.resize(n);
-  for (int k = 0; k < n; ++k) {
-    cell_[k] = cell_tmp_[perm_[k]];
-    face_[k] = face_tmp_[perm_[k]];
+  // Sorted cells are the cells in order, each repeated by its count (cnt[c] is now its end).
+  for (int c = 0, k = 0; c < cells_total_; ++c)
+    for (; k < cnt[c]; ++k) cell_[k] = c;
+  if (faces_used) {
+    face_tmp_.resize(n);
+    for (int k = 0; k < n; ++k) face_tmp_[k] = face_[perm_[k]];
+    face_.swap(face_tmp_);
   }
   return true;
 }
@@ -144,8 +149,9 @@ int Neighbours<D>::build_ghosts(const Vec<D>*, int n) {
   built_ = true;
   ghosts_.clear();
   ghost_op_.clear();
-  for (int i = 0; i < n; ++i)
-    if (face_[i] != 0) add_ghosts_of(i);
+  if (face_mask_ != 0)
+    for (int i = 0; i < n; ++i)
+      if (face_[i] != 0) add_ghosts_of(i);
   const int ng = static_cast<int>(ghosts_.size());
   // Cell of each ghost: the source's cell moved into the padding layer across each face: a mirror
   // image one layer out, a periodic image n cells over (low face -> beyond the high face).
@@ -160,26 +166,34 @@ int Neighbours<D>::build_ghosts(const Vec<D>*, int n) {
     }
     ghost_cell_[g] = c;
   }
-  // Cell ranges: reals occupy interior cells, ghosts padding cells (two running offsets).
-  int* cnt = count_.data();
-  for (int c = 0; c <= cells_total_; ++c) cnt[c] = 0;
-  for (int i = 0; i < n; ++i) ++cnt[cell_[i] + 1];
-  for (int g = 0; g < ng; ++g) ++cnt[ghost_cell_[g] + 1];
+  // Cell ranges: reals occupy interior cells, ghosts padding cells (two running offsets). The
+  // counts are taken in the end slots, then turned into ranges in place.
+  int* rg = range_.data();
+  for (int c = 0; c < cells_total_; ++c) rg[2 * c + 1] = 0;
+  for (int i = 0; i < n; ++i) ++rg[2 * cell_[i] + 1];
+  for (int g = 0; g < ng; ++g) ++rg[2 * ghost_cell_[g] + 1];
   int real_at = 0, ghost_at = n;
   for (int c = 0; c < cells_total_; ++c) {
     int& at = padding_[c] ? ghost_at : real_at;
-    range_[2 * c] = at;
-    at += cnt[c + 1];
-    range_[2 * c + 1] = at;
+    const int count = rg[2 * c + 1];
+    rg[2 * c] = at;
+    at += count;
+    rg[2 * c + 1] = at;
   }
-  // Ghosts in cell order (stable: source order within a cell).
+  // Ghosts in cell order (stable: source order within a cell); the begin slots of the padding
+  // cells are the write cursors, set back from the ends afterwards.
   ghost_tmp_.resize(ng);
   ghost_op_tmp_.resize(ng);
-  for (int c = 0; c < cells_total_; ++c) cnt[c] = range_[2 * c] - n;  // write cursors
   for (int g = 0; g < ng; ++g) {
-    const int k = cnt[ghost_cell_[g]]++;
+    const int k = rg[2 * ghost_cell_[g]]++ - n;
     ghost_tmp_[k] = ghosts_[g];
     ghost_op_tmp_[k] = ghost_op_[g];
+  }
+  ghost_at = n;
+  for (int c = 0; c < cells_total_; ++c) {
+    if (!padding_[c]) continue;
+    rg[2 * c] = ghost_at;
+    ghost_at = rg[2 * c + 1];
   }
   ghosts_.swap(ghost_tmp_);
   ghost_op_.swap(ghost_op_tmp_);

@@ -1,6 +1,8 @@
 // nrt::StateBase: params and overrides, set-up errors, numerical failure messages.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include <fmt/format.h>
@@ -16,33 +18,52 @@ struct Blob {
   unsigned char b[B];
 };
 
-template <int B>
-void gather(unsigned char* dst, const unsigned char* src, const int* perm, int count) {
-  auto* out = reinterpret_cast<Blob<B>*>(dst);
-  const auto* in = reinterpret_cast<const Blob<B>*>(src);
-#pragma omp parallel for schedule(static) if (count > 16384)
-  for (int k = 0; k < count; ++k) out[k] = in[perm[k]];
+/// a[k] <- a[perm[k]] for k < count, in place: each cycle of the permutation is walked once
+/// (`done`: one bit per entry, cleared by the caller). Pure data movement, so the result is
+/// the same bits as a gather into a copy.
+template <class T>
+void permute_cycles(T* a, const int* perm, int count, std::uint64_t* done) {
+  for (int s = 0; s < count; ++s) {
+    if ((done[s >> 6] >> (s & 63) & 1u) != 0u) continue;
+    done[s >> 6] |= std::uint64_t{1} << (s & 63);
+    if (perm[s] == s) continue;
+    const T first = a[s];
+    int k = s;
+    for (int next = perm[k]; next != s; next = perm[k]) {
+      a[k] = a[next];
+      done[next >> 6] |= std::uint64_t{1} << (next & 63);
+      k = next;
+    }
+    a[k] = first;
+  }
 }
 
-void gather_any(int size, unsigned char* dst, const unsigned char* src, const int* perm,
-                int count) {
+template <int B>
+void permute_blobs(unsigned char* data, const int* perm, int count, std::uint64_t* done) {
+  permute_cycles(reinterpret_cast<Blob<B>*>(data), perm, count, done);
+}
+
+void permute_any(int size, unsigned char* data, const int* perm, int count, std::uint64_t* done) {
   switch (size) {
     case 4:
-      return gather<4>(dst, src, perm, count);
+      return permute_blobs<4>(data, perm, count, done);
     case 8:
-      return gather<8>(dst, src, perm, count);
+      return permute_blobs<8>(data, perm, count, done);
     case 16:
-      return gather<16>(dst, src, perm, count);
+      return permute_blobs<16>(data, perm, count, done);
     case 24:
-      return gather<24>(dst, src, perm, count);
+      return permute_blobs<24>(data, perm, count, done);
     case 32:
-      return gather<32>(dst, src, perm, count);
+      return permute_blobs<32>(data, perm, count, done);
     case 72:
-      return gather<72>(dst, src, perm, count);
-    default:
+      return permute_blobs<72>(data, perm, count, done);
+    default: {
+      std::vector<unsigned char> copy(static_cast<std::size_t>(count) * size);
       for (int k = 0; k < count; ++k)
-        std::memcpy(dst + static_cast<std::size_t>(k) * size,
-                    src + static_cast<std::size_t>(perm[k]) * size, size);
+        std::memcpy(copy.data() + static_cast<std::size_t>(k) * size,
+                    data + static_cast<std::size_t>(perm[k]) * size, size);
+      std::memcpy(data, copy.data(), copy.size());
+    }
   }
 }
 }  // namespace
@@ -52,13 +73,19 @@ void StateBase::resize_arrays(std::size_t size) {
 }
 
 void StateBase::permute_arrays(const int* perm, int count) {
-  static thread_local std::vector<unsigned char> scratch;
-  for (ArrayRef& a : arrays) {
-    const std::size_t bytes = static_cast<std::size_t>(count) * a.elem_size;
-    if (scratch.size() < bytes) scratch.resize(bytes);
-    auto* data = static_cast<unsigned char*>(a.data(a.vec));
-    gather_any(a.elem_size, scratch.data(), data, perm, count);
-    std::memcpy(data, scratch.data(), bytes);
+  // In place, one array per thread (no copy of any array; each thread its own bit set).
+  const int na = static_cast<int>(arrays.size());
+  const std::size_t words = (static_cast<std::size_t>(count) + 63) / 64;
+#pragma omp parallel if (count > 16384)
+  {
+    std::vector<std::uint64_t> done(words);
+#pragma omp for schedule(dynamic, 1)
+    for (int k = 0; k < na; ++k) {
+      std::fill(done.begin(), done.end(), 0);
+      ArrayRef& a = arrays[k];
+      permute_any(a.elem_size, static_cast<unsigned char*>(a.data(a.vec)), perm, count,
+                  done.data());
+    }
   }
 }
 

@@ -315,6 +315,73 @@ TEST(State, SortIsStableAndIdentityWhenSorted) {
   EXPECT_TRUE(s.grid().perm().empty());  // already sorted: no permutation
 }
 
+TEST(State, PermuteInPlaceMovesEveryArrayLikeAGather) {
+  TestState<3> s;
+  s.setup(make_info<3>(nrt::Vec<3>{{0, 0, 0}}, nrt::Vec<3>{{1, 1, 1}}, 0.2,
+                       {Boundary::cutoff, Boundary::cutoff, Boundary::cutoff}));
+  const int n = 40000;  // above the parallel threshold
+  std::vector<nrt::Vec<3>> pos(n, nrt::Vec<3>{{0.5, 0.5, 0.5}});
+  place<3>(s, pos);
+  std::vector<int> perm(n);
+  for (int k = 0; k < n; ++k) perm[k] = k;
+  std::mt19937 gen(3u);
+  // Fixed points, 2-cycles and long cycles: shuffle only some blocks.
+  std::shuffle(perm.begin() + 100, perm.begin() + 20000, gen);
+  std::swap(perm[20001], perm[20002]);
+  s.permute_arrays(perm.data(), n);
+  for (int k = 0; k < n; ++k) {
+    const int old = perm[k];
+    ASSERT_EQ(s.p.id[k], old);
+    EXPECT_EQ(s.p.gid[k], old % 3);
+    EXPECT_EQ(s.p.tag[k], 10.0 * old);
+    EXPECT_EQ(s.p.v[k][2], 100.0 * old + 3);
+    EXPECT_EQ(s.p.A[k](1, 2), 1000.0 * old + 13);
+  }
+}
+
+TEST(State, ResortsAfterMovesWithTheNeighboursOfBruteForce) {
+  // Rebuilds after moves (new order, ghost lists and cell ranges rebuilt in place) and after a
+  // move within the cells (ranges kept), against brute force every time.
+  const Boundary b[3] = {Boundary::periodic, Boundary::symmetric, Boundary::cutoff};
+  const nrt::Vec<3> lo{{0, 0, 0}}, hi{{1.0, 1.1, 0.9}};
+  TestState<3> s;
+  s.setup(make_info<3>(lo, hi, 0.2, b));
+  std::mt19937 gen(21u);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<nrt::Vec<3>> pos(300);
+  for (auto& x : pos) x = nrt::Vec<3>{{u(gen) * 0.999, u(gen) * 1.099, u(gen) * 0.899}};
+  place<3>(s, pos);
+  for (int round = 0; round < 4; ++round) {
+    const auto& nb = s.neighbours();
+    std::vector<nrt::Vec<3>> by_id(s.n);
+    for (int i = 0; i < s.n; ++i) by_id[s.p.id[i]] = s.p.r[i];
+    const auto expected = brute<3>(s.info().domain, by_id, 0.2);
+    for (int i = 0; i < s.n; ++i) {
+      std::vector<long> got;
+      nb.for_each_candidate(i, [&](int j) {
+        const double d = nrt::norm(s.p.r[j] - s.p.r[i]);
+        if (d > 0 && d < 0.2) got.push_back(static_cast<long>(s.p.id[j]));
+      });
+      std::sort(got.begin(), got.end());
+      std::vector<long> want;
+      for (const auto& e : expected[s.p.id[i]]) want.push_back(e.first);
+      std::sort(want.begin(), want.end());
+      ASSERT_EQ(got, want) << "round " << round << " id " << s.p.id[i];
+      EXPECT_EQ(s.p.tag[i], 10.0 * s.p.id[i]);
+      if (i > 0) {
+        EXPECT_LE(nb.cell_of(i - 1), nb.cell_of(i));
+      }
+    }
+    const double step = round == 2 ? 1e-9 : 0.15;  // round 2: nobody changes cell
+    for (int i = 0; i < s.n; ++i)
+      for (int a = 0; a < 3; ++a) {
+        const double x = s.p.r[i][a] + step * (u(gen) - 0.5);
+        s.p.r[i][a] = std::min(std::max(x, lo[a] + 1e-6), hi[a] - 1e-6);
+      }
+    s.moved();
+  }
+}
+
 TEST(State, LatticeCountsAndPositions) {
   TestState<2> s;
   s.setup(make_info<2>(nrt::Vec<2>{{0, 0}}, nrt::Vec<2>{{1, 1}}, 0.2,

@@ -85,23 +85,73 @@ TEST(PairList, SameCandidatesInTheSameOrderAsTheCellLoop) {
   }
 }
 
-TEST(PairList, GrowsItsSlotsForACrowdedParticle) {
+/// Entries the cell loop keeps over all particles.
+std::size_t total_candidates(const nrt::State<Case3>& s, const nrt::Neighbours<3>& nb,
+                             double reach2) {
+  std::size_t total = 0;
+  for (int i = 0; i < s.n; ++i) total += cell_loop(nb, s.p.r, i, reach2).size();
+  return total;
+}
+
+TEST(PairList, PacksACrowdedParticleWithoutSlackPerParticle) {
   nrt::State<Case3> s;
   fill(s, 300, 120, 11u);  // 120 particles within 0.01 of each other: > 120 candidates each
   const auto& nb = s.neighbours();
   nrt::PairList list;
   list.build(nb, s.p.r.data(), s.n, 0.04);
-  EXPECT_GT(list.slots(), 120);
   int most = 0;
   for (int i = 0; i < s.n; ++i) most = std::max(most, list.count(i));
   EXPECT_GE(most, 120);
-  EXPECT_LT(most, list.slots());
   expect_list_matches(s, nb, list, 0.04);
+  // Packed rows: the entries (+ 1/16 headroom) and one offset per particle, not n * most slots.
+  const std::size_t total = total_candidates(s, nb, 0.04);
+  EXPECT_LE(list.bytes(), (total + total / 16 + s.n + 1) * sizeof(int));
+  EXPECT_LT(list.bytes(), static_cast<std::size_t>(s.n) * most * sizeof(int) / 2);
   // Rebuilt after the particles moved apart: the same object gives the new candidates.
   fill(s, 420, 0, 12u);
   const auto& nb2 = s.neighbours();
   list.build(nb2, s.p.r.data(), s.n, 0.04);
   expect_list_matches(s, nb2, list, 0.04);
+  // And again crowded: the entry array grows to the new count, not to a doubled capacity.
+  fill(s, 300, 200, 13u);
+  const auto& nb3 = s.neighbours();
+  list.build(nb3, s.p.r.data(), s.n, 0.04);
+  expect_list_matches(s, nb3, list, 0.04);
+  const std::size_t total3 = total_candidates(s, nb3, 0.04);
+  EXPECT_LE(list.bytes(), (total3 + total3 / 16 + s.n + 1) * sizeof(int));
+}
+
+/// The grid (first: it may resize the arrays for ghosts), then the list, checked.
+void rebuild(nrt::State<Case3>& s, nrt::PairList& list, double reach2) {
+  const auto& nb = s.neighbours();
+  list.build(nb, s.p.r.data(), s.n, reach2);
+  expect_list_matches(s, nb, list, reach2);
+}
+
+TEST(PairList, RebuiltInOnePassOrCountedWhenARegionOverflows) {
+  // Same n as the previous build: the one-pass build (regions from the previous counts); a
+  // clump appearing overflows its region, and the counted build takes over.
+  for (const int n : {600, 5000}) {  // one region, several regions (2048 particles each)
+    nrt::State<Case3> s;
+    fill(s, n, 0, 31u);
+    nrt::PairList list;
+    rebuild(s, list, 0.01);
+    EXPECT_EQ(list.passes(), 2);  // no previous counts
+    std::mt19937 gen(32u);
+    std::uniform_real_distribution<double> u(-1e-4, 1e-4);  // a Verlet-like update
+    const double hi[2] = {0.999, 1.099};
+    for (int i = 0; i < s.n; ++i)
+      for (int a = 0; a < 2; ++a)
+        s.p.r[i][a] = std::min(std::max(s.p.r[i][a] + u(gen), 0.0), hi[a]);
+    s.stale = true;
+    rebuild(s, list, 0.01);
+    EXPECT_EQ(list.passes(), 1);
+    fill(s, n - 150, 150, 33u);  // the same n, now with a dense clump
+    rebuild(s, list, 0.01);
+    EXPECT_EQ(list.passes(), 2);  // its region overflowed
+    rebuild(s, list, 0.01);       // again: its regions now fit
+    EXPECT_EQ(list.passes(), 1);
+  }
 }
 
 /// What a recording pass does (nautc/codegen/step.cpp): the branch-free cursor over the cells.
