@@ -246,7 +246,7 @@ TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranchInLanes) {
   EXPECT_THAT(cpp, HasSubstr("nrt::for_each_other(i, n, [&](const int j, const int l) {"));
   EXPECT_THAT(cpp, HasSubstr("nrt::lane_add(s0_l, l, P.f_m[j]);"));
   EXPECT_THAT(cpp, HasSubstr("const double s0 = nrt::lane_total<double>(s0_l);"));
-  EXPECT_THAT(cpp, Not(HasSubstr("j != i")));
+  EXPECT_THAT(cpp, Not(HasSubstr("if (j != i)")));    // (the MPI ring tests !b.own || j != i)
   EXPECT_THAT(cpp, Not(HasSubstr("std::sqrt(d2)")));  // the sum needs no distance
   Fixture self;
   self.b.field("m");

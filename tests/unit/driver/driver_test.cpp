@@ -288,7 +288,7 @@ TEST(Commands, MpiRingPassIsInTheOneGeneratedSource) {
   EXPECT_THAT(mpi, HasSubstr("nrt::mpi::ring_pass<3>(s.comm(), P.r.data(), mj.data(), n"));
   EXPECT_THAT(mpi, HasSubstr("mj[i] = P.f_m[i];"));
   EXPECT_THAT(mpi, HasSubstr("b.m[j]"));
-  EXPECT_THAT(mpi, HasSubstr("if (d2 > 0.0)"));
+  EXPECT_THAT(mpi, HasSubstr("if (!b.own || j != i)"));
   EXPECT_THAT(mpi, HasSubstr("nrt::run_case<Case>(argc, argv)"));
   EXPECT_THAT(mpi, ::testing::Not(HasSubstr("#error")));
   // The same text without --mpi: one source builds either flavour.
