@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and fuzzes each for a while.
 #   scripts/fuzz.sh [--seconds N] [--target "T ..."] [--jobs J] [--parallel P] [--build DIR]
-#                   [--max-len BYTES] [--no-h5] [--seed S]
+#                   [--max-len BYTES] [--no-h5] [--seed S] [--entropic 0|1] [--no-build]
 # T is one of ntl, xml, points, snapshot (default: all). N is per target (default 60). P targets
 # run at once (default 1; CI runs 2 on its 2 cores). DIR (default build/fuzz) is configured like the
 # `ci-asan` preset (clang, ASan + UBSan + -fsanitize=fuzzer-no-link, NAUT_FUZZ=ON) unless it is
@@ -15,6 +15,9 @@
 # S fixes libFuzzer's random seed (CI passes 1, so a clean clone explores the same inputs each
 # run and a finding reproduces; the default is a fresh seed per run). A failure prints the
 # offending input as base64 and the log's report, so it is not lost with a CI machine.
+# --entropic 0|1 sets libFuzzer's entropic schedule for every target (default: off for ntl, where
+# its bookkeeping cost half the CPU, on for the others). ntl inputs are at most 8 KiB by default.
+# --no-build runs DIR's binaries as they are (no ninja: e.g. while DIR builds other targets).
 # Long run (docs/reliability.md): scripts/fuzz.sh --seconds 3600
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,9 +25,11 @@ seconds=60
 targets="ntl xml points snapshot"
 jobs=2
 parallel=1
-max_len=16384
+max_len=""  # per target unless --max-len: see default_max_len
 no_h5=0
 seed=0
+entropic=default
+no_build=0
 build="$root/build/fuzz"
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -35,9 +40,11 @@ while [ $# -gt 0 ]; do
     --max-len) max_len=$2; shift 2 ;;
     --no-h5) no_h5=1; shift ;;
     --seed) seed=$2; shift 2 ;;
+    --entropic) entropic=$2; shift 2 ;;
+    --no-build) no_build=1; shift ;;
     --with-h5) shift ;;  # the default now
     --build) build=$2; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown option '$1'" >&2; exit 1 ;;
   esac
 done
@@ -46,6 +53,7 @@ build=$(cd "$build" && pwd)
 for t in $targets; do
   case "$t" in ntl|xml|points|snapshot) ;; *) echo "fuzz.sh: unknown target '$t'" >&2; exit 1 ;; esac
 done
+case "$entropic" in default|0|1) ;; *) echo "fuzz.sh: --entropic takes 0 or 1" >&2; exit 1 ;; esac
 
 # The ANTLR header shadow clang needs is made by tests/fuzz/CMakeLists.txt (NAUT_FUZZ=ON).
 if ! grep -q '^NAUT_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
@@ -53,7 +61,7 @@ if ! grep -q '^NAUT_FUZZ:BOOL=ON' "$build/CMakeCache.txt" 2>/dev/null; then
 fi
 bins=""
 for t in $targets; do bins="$bins fuzz_$t"; done
-ninja -C "$build" -j "$jobs" fuzz_seeds $bins
+[ "$no_build" = 1 ] || ninja -C "$build" -j "$jobs" fuzz_seeds $bins
 
 [ "$no_h5" = 1 ] && export NAUT_FUZZ_NO_H5=1
 # A 1 GiB main-thread stack: the ntl and xml targets then parse on the fuzzer's own thread instead
@@ -66,13 +74,27 @@ seeds="$build/seeds"
 rm -rf "$seeds"
 "$build/bin/fuzz_seeds" "$seeds"
 
+# The longest input libFuzzer makes: 8 KiB for ntl (the front end is linear in the input and 90 % of
+# the .ntl seeds are under 1.8 KiB; 8 KiB still reaches the parser's operator limit), 16 KiB else.
+default_max_len() { if [ "$1" = ntl ]; then echo 8192; else echo 16384; fi; }
+# libFuzzer's entropic schedule updates a frequency per feature per input: for fuzz_ntl (~46 000
+# features) that bookkeeping was 42 % of the CPU (perf), the front end itself 15 %. -entropic=0
+# gives ~2x the executions per CPU second at the same coverage (docs/reliability.md, session 4).
+# --entropic 0|1 sets it for every target.
+fuzz_flags() {
+  case "$entropic" in
+    default) if [ "$1" = ntl ]; then echo -entropic=0; fi ;;
+    *) echo "-entropic=$entropic" ;;
+  esac
+}
+
 # One target: libFuzzer on the persistent corpus + the seeds + the regression inputs.
 fuzz_one() {
   local t=$1
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
   "$build/bin/fuzz_$t" "$build/corpus/$t" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="$max_len" \
-    -seed="$seed" -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${max_len:-$(default_max_len "$t")}" \
+    -seed="$seed" $(fuzz_flags "$t") -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
 }
 
 declare -A pid_of rc_of

@@ -61,8 +61,10 @@ bool Importer::lattice_inputs(const Section& g, LatticeInputs& in) {
                  "<" + l->tag + "> needs one value per dimension (" + std::to_string(dim_) + ")");
     return false;
   };
-  bool ok = fits(*p, in.pos, false) & fits(*s, in.size, false) & fits(*d, in.dist, true) &
-            fits(*o, in.off, true);
+  // Every input is checked (and reported) even when an earlier one failed.
+  const bool fit_p = fits(*p, in.pos, false), fit_s = fits(*s, in.size, false);
+  const bool fit_d = fits(*d, in.dist, true), fit_o = fits(*o, in.off, true);
+  const bool ok = fit_p && fit_s && fit_d && fit_o;
   in.p = *p;
   in.s = *s;
   in.d = *d;

@@ -213,8 +213,8 @@ void State<Case>::register_all() {
   add_array("r", p.r, FieldTraits{});
   add_array("id", p.id, FieldTraits{});
   add_array("gid", p.gid, FieldTraits{});
-  p.visit([this](const char* name, auto& a, FieldTraits tr) { add_array(name, a, tr); });
-  g.visit([this](const char* name, auto& x, GlobalKind kind) { add_global(name, x, kind); });
+  p.visit([this](const char* name, auto& a, FieldTraits tr) { this->add_array(name, a, tr); });
+  g.visit([this](const char* name, auto& x, GlobalKind kind) { this->add_global(name, x, kind); });
   this->user_dt = &g.dt;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 /// Internals shared by the io_*.cpp files (not part of the runtime's interface).
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -81,5 +82,14 @@ inline int dim_components_of(int components, int dim) {
 void pad_tuple(const double* in, int components, int dim, double* padded);
 /// The inverse: keeps the dim (or dim x dim) block of a padded tuple.
 void unpad_tuple(const double* padded, int components, int dim, double* out);
+
+/// How long the child that checks an .h5 file may read one of `file_bytes` (io_read.cpp).
+long child_read_bound_ms(std::uintmax_t file_bytes);
+/// Runs `work` (true: the file read, false: a clean Error the real read will give again) in a
+/// forked child killed by SIGALRM after `bound_ms`; nullopt if it finished either way, else an
+/// Error naming `path` and how the child ended (io_read.cpp;
+/// tests/reliability/child_read_test.cpp).
+std::optional<Error> run_read_in_child(const std::string& path, const std::function<bool()>& work,
+                                       long bound_ms);
 
 }  // namespace nrt::io::detail

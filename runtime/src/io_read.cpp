@@ -2,18 +2,100 @@
 // (whitespace-separated point files).
 #include <fcntl.h>
 #include <sys/resource.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
+#include <functional>
 
 #include <fmt/format.h>
 
 #include "io_detail.hpp"
 
 namespace nrt::io {
+namespace {
+
+const char* signal_text(int sig) {
+  switch (sig) {
+    case SIGSEGV:
+      return "segmentation fault";
+    case SIGBUS:
+      return "bus error";
+    case SIGFPE:
+      return "floating-point exception";
+    case SIGILL:
+      return "illegal instruction";
+    default:
+      return nullptr;
+  }
+}
+
+/// In the forked child: default action for crash signals and SIGALRM (unblocked), no core file,
+/// stderr on /dev/null, and a real-time timer that kills the child after `bound_ms`.
+void prepare_child(long bound_ms) {
+  const rlimit no_core{0, 0};  // a crash here must not leave a core file behind
+  setrlimit(RLIMIT_CORE, &no_core);
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM}) std::signal(sig, SIG_DFL);
+  sigset_t alarm_only;
+  sigemptyset(&alarm_only);
+  sigaddset(&alarm_only, SIGALRM);
+  sigprocmask(SIG_UNBLOCK, &alarm_only, nullptr);
+  const int null = open("/dev/null", O_WRONLY);
+  if (null >= 0) dup2(null, STDERR_FILENO);
+  itimerval timer{};
+  timer.it_value.tv_sec = bound_ms / 1000;
+  timer.it_value.tv_usec = static_cast<suseconds_t>(bound_ms % 1000 * 1000);
+  setitimer(ITIMER_REAL, &timer, nullptr);
+}
+
+}  // namespace
+
+namespace detail {
+
+/// How long the child may read a file of `file_bytes`: 60 s plus 1 s per 4 MiB.
+long child_read_bound_ms(std::uintmax_t file_bytes) {
+  constexpr std::uintmax_t per_second = 4u << 20;  // 4 MiB/s: far below any local disk
+  const std::uintmax_t extra = std::min<std::uintmax_t>(file_bytes / per_second, 1u << 20);
+  return 60'000 + static_cast<long>(extra) * 1000;
+}
+
+/// Runs `work` (true: the file read, false: a clean Error the real read will give again) in a
+/// forked child killed by SIGALRM after `bound_ms`. nullopt if the child finished either way (or
+/// fork() failed: then the caller reads in-process as before), else an Error naming `path` and
+/// how the child ended: "timed out", "crashed ...: segmentation fault", or the signal or status.
+std::optional<Error> run_read_in_child(const std::string& path, const std::function<bool()>& work,
+                                       long bound_ms) {
+  const pid_t pid = fork();
+  if (pid < 0) return std::nullopt;
+  if (pid == 0) {
+    prepare_child(bound_ms);
+    _exit(work() ? 0 : 3);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return std::nullopt;
+  if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3))
+    return std::nullopt;
+  const std::string head = fmt::format("{} is not a readable restart file", path);
+  if (WIFSIGNALED(status) && WTERMSIG(status) == SIGALRM)
+    return Error{
+        fmt::format("{} (reading it timed out: the HDF5 library had not finished after {} s)", head,
+                    (bound_ms + 999) / 1000)};
+  if (WIFSIGNALED(status) && signal_text(WTERMSIG(status)))
+    return Error{fmt::format("{} (the HDF5 library crashed reading it: {})", head,
+                             signal_text(WTERMSIG(status)))};
+  return Error{fmt::format("{} (reading it in a child process ended with {} {})", head,
+                           WIFSIGNALED(status) ? "signal" : "exit status",
+                           WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status))};
+}
+
+}  // namespace detail
+
 namespace {
 
 bool ends_with_h5(std::string_view path) {
@@ -61,50 +143,15 @@ std::optional<std::string> point_line(std::string_view line, int dim, std::size_
   return std::nullopt;
 }
 
-const char* signal_text(int sig) {
-  switch (sig) {
-    case SIGSEGV:
-      return "segmentation fault";
-    case SIGBUS:
-      return "bus error";
-    case SIGFPE:
-      return "floating-point exception";
-    case SIGILL:
-      return "illegal instruction";
-    default:
-      return nullptr;
-  }
-}
-
-/// libhdf5 1.10 itself crashes on some corrupted files (tests/fuzz/known_crashes/). So the whole
-/// read (every attribute and dataset, and the close) runs first in a forked child with the
-/// default action for crash signals, no core file and stderr on /dev/null; nullopt if the child
-/// finished (the file read, or a clean Error the real read will give again), else an Error saying
-/// how it died. Without fork() (EAGAIN) the file is read in this process as before.
+/// libhdf5 1.10 itself crashes on some corrupted files (tests/fuzz/known_crashes/), and a hang
+/// would hang the restart. So the whole read (every attribute and dataset, and the close) runs
+/// first in a forked child (run_read_in_child) with a time limit that grows with the file's size.
 std::optional<Error> check_h5_in_child(const std::string& path, const std::string& group) {
-  const pid_t pid = fork();
-  if (pid < 0) return std::nullopt;
-  if (pid == 0) {
-    const rlimit no_core{0, 0};  // a crash here must not leave a core file behind
-    setrlimit(RLIMIT_CORE, &no_core);
-    for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
-    const int null = open("/dev/null", O_WRONLY);
-    if (null >= 0) dup2(null, STDERR_FILENO);
-    const auto got = detail::read_h5(path, group);
-    _exit(std::holds_alternative<Snapshot>(got) ? 0 : 3);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return std::nullopt;
-  if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == 3))
-    return std::nullopt;
-  const std::string head = fmt::format("{} is not a readable restart file", path);
-  if (WIFSIGNALED(status) && signal_text(WTERMSIG(status)))
-    return Error{fmt::format("{} (the HDF5 library crashed reading it: {})", head,
-                             signal_text(WTERMSIG(status)))};
-  return Error{fmt::format("{} (reading it in a child process ended with {} {})", head,
-                           WIFSIGNALED(status) ? "signal" : "exit status",
-                           WIFSIGNALED(status) ? WTERMSIG(status) : WEXITSTATUS(status))};
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  return detail::run_read_in_child(
+      path, [&] { return std::holds_alternative<Snapshot>(detail::read_h5(path, group)); },
+      detail::child_read_bound_ms(ec ? 0 : bytes));
 }
 
 std::variant<Snapshot, Error> read_h5_checked(const std::string& path, const std::string& group) {

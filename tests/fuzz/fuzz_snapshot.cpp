@@ -30,11 +30,14 @@ bool consistent(const nrt::io::Snapshot& s) {
 }  // namespace
 
 // libhdf5 trusts sizes read from the file and mallocs them (0xcc6e96b9cc6e96b9 bytes in
-// H5C_protect for regressions/snapshot/hdf5-huge-malloc.bin). glibc's malloc returns NULL and
-// libhdf5 reports a clean error; ASan's allocator aborts instead unless told to return NULL as
-// glibc does. Our own code allocates with operator new, which still reports such a size under ASan.
+// H5C_protect for regressions/snapshot/hdf5-huge-malloc.bin, 4 GiB for hdf5-4GiB-malloc.bin).
+// glibc's malloc returns NULL for the first and libhdf5 reports a clean error; ASan's allocator
+// aborts instead unless told to return NULL, and the forked child that reads the .h5 inherits
+// libFuzzer's malloc limit (rss_limit_mb), which reports the 4 GiB request as out-of-memory. So
+// any malloc above 1 GiB returns NULL here, before libFuzzer's hook sees it. Our own code
+// allocates with operator new, which still reports such a size as a finding.
 extern "C" const char* __asan_default_options() {
-  return "allocator_may_return_null=1";
+  return "allocator_may_return_null=1:max_allocation_size_mb=1024";
 }
 // libhdf5 1.10 loses small blocks on some corrupted files (allocated and dropped inside the
 // library, e.g. after the NULL above; first seen on 2026-12-13). Our reader closes every id it

@@ -17,3 +17,8 @@ add_dependencies(test_rely_faults rely_enospc_shim)
 rely_test(test_rely_restart e2e restart_test.cpp)
 rely_test(test_rely_injection e2e injection_test.cpp)
 rely_test(test_rely_soak slow soak_test.cpp)
+# The .h5 restart check's child process (time limit, crash, finish): unit, no nautc needed. A
+# check without a working time limit hangs: the timeout makes that a failure.
+naut_gtest(test_rely_child_read unit SOURCES child_read_test.cpp DEPS nrt PROPERTIES TIMEOUT 30)
+# runtime/src/io_detail.hpp: the child check's test entries.
+target_include_directories(test_rely_child_read PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)

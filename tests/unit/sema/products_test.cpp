@@ -15,7 +15,7 @@ namespace {
 const char* kConsts =
     "const M = [[1, 2, 3], [4, 5, 6], [7, 8, 10]]\nconst N = [[2, 0, 1], [0, 3, 0], [1, 0, 4]]\n"
     "const u = [1, -2, 3]\nconst w = [0.5, 4, -1]\nconst s = 2.5\n";
-const nrt::Mat<3> M{1, 2, 3, 4, 5, 6, 7, 8, 10}, N{2, 0, 1, 0, 3, 0, 1, 0, 4};
+const nrt::Mat<3> M{{{1, 2, 3}, {4, 5, 6}, {7, 8, 10}}}, N{{{2, 0, 1}, {0, 3, 0}, {1, 0, 4}}};
 const nrt::Vec<3> u{1, -2, 3}, w{0.5, 4, -1};
 const double s = 2.5;
 
@@ -71,15 +71,15 @@ TEST(Products, EveryAcceptedShapeHasAFoldAndARuntimeOverload) {
 
 TEST(Products, EigvalsAreTheSymmetricPartsEigenvaluesAscending) {
   // [[2, 1, 0], [1, 2, 0], [0, 0, 5]] has eigenvalues 1, 3, 5; N's symmetric part is N itself.
-  const nrt::Vec<3> e = nrt::eigvals(nrt::Mat<3>{2, 1, 0, 1, 2, 0, 0, 0, 5});
+  const nrt::Vec<3> e = nrt::eigvals(nrt::Mat<3>{{{2, 1, 0}, {1, 2, 0}, {0, 0, 5}}});
   EXPECT_NEAR(e[0], 1.0, 1e-14);
   EXPECT_NEAR(e[1], 3.0, 1e-14);
   EXPECT_NEAR(e[2], 5.0, 1e-14);
   // Only the symmetric part counts: [[0, 2], [0, 0]] → [[0, 1], [1, 0]] → -1, 1.
-  const nrt::Vec<2> f = nrt::eigvals(nrt::Mat<2>{0, 2, 0, 0});
+  const nrt::Vec<2> f = nrt::eigvals(nrt::Mat<2>{{{0, 2}, {0, 0}}});
   EXPECT_NEAR(f[0], -1.0, 1e-15);
   EXPECT_NEAR(f[1], 1.0, 1e-15);
-  EXPECT_EQ(nrt::eigvals(nrt::Mat<1>{4})[0], 4.0);
+  EXPECT_EQ(nrt::eigvals(nrt::Mat<1>{{{4}}})[0], 4.0);
   // The compile-time fold uses the same code.
   auto a = analyze_text(
       case_3d(std::string(kConsts) + "const x = eigvals(N)\nfield f = x\nstep {\n  f = f\n}\n"));
