@@ -11,7 +11,7 @@ with `nautc --mpi` and runs, round-robin, `--runs` times each:
   weak:   N on 1 rank and 2N on 2 ranks         efficiency = T1(N) / T2(2N) x (2N / N) / 2
           (the last factor corrects for a doubled size that is not exactly twice N)
 T is the executable's own loop time (the summary line's "in W s wall", rank 0; set-up, MPI start-up
-and output are not in it), the best of the runs. Every rank runs one OpenMP thread
+and output are not in it): one row with the best of the runs and one with their median. Every rank runs one OpenMP thread
 (OMP_NUM_THREADS=1, mpiexec -x), mapped one per core (--bind-to core: this machine has 2), and a
 waiting rank yields its core (OMPI_MCA_mpi_yield_when_idle=1). The
 table goes to stdout and, as Markdown, to --out (default build/bench/mpi-scaling.md).
@@ -19,6 +19,7 @@ table goes to stdout and, as Markdown, to --out (default build/bench/mpi-scaling
 import argparse
 import os
 import re
+import statistics
 import subprocess
 import sys
 import time
@@ -118,22 +119,25 @@ def main():
         consts = QUICK[name] if a.quick else VARIANTS[name][1]
         exe_n = build(a.nautc, write_variant(work, name, 0, consts))
         exe_2n = build(a.nautc, write_variant(work, name, 1, consts))
-        best = {}
+        walls = {}
+        counts = {}
         for _ in range(a.runs):  # round-robin: the load changes the same way for all three
             for key, exe, ranks in (("1xN", exe_n, 1), ("2xN", exe_n, 2), ("2x2N", exe_2n, 2)):
                 n, wall, _ = run(exe, ranks, a.steps, work)
-                if key not in best or wall < best[key][1]:
-                    best[key] = (n, wall)
-        t1, t2, t2w = best["1xN"][1], best["2xN"][1], best["2x2N"][1]
-        n1, n2 = best["1xN"][0], best["2x2N"][0]
-        rows.append((name, n1, n2, t1, t2, t2w, t1 / (2 * t2), t1 * n2 / (2.0 * n1 * t2w)))
-    head = ("| case | N | 2N | T 1 rank, N [s] | T 2 ranks, N [s] | T 2 ranks, 2N [s] | "
-            "strong eff. | weak eff. |")
-    lines = [head, "|---|---:|---:|---:|---:|---:|---:|---:|"]
+                walls.setdefault(key, []).append(wall)
+                counts[key] = n
+        n1, n2 = counts["1xN"], counts["2x2N"]
+        for stat, pick in (("best", min), ("median", statistics.median)):
+            t1, t2, t2w = (pick(walls[k]) for k in ("1xN", "2xN", "2x2N"))
+            rows.append((name, stat, n1, n2, t1, t2, t2w, t1 / (2 * t2),
+                         t1 * n2 / (2.0 * n1 * t2w)))
+    head = ("| case | of the runs | N | 2N | T 1 rank, N [s] | T 2 ranks, N [s] | "
+            "T 2 ranks, 2N [s] | strong eff. | weak eff. |")
+    lines = [head, "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
     for r in rows:
-        lines.append("| %s | %d | %d | %.3f | %.3f | %.3f | %.0f%% | %.0f%% |"
-                     % (r[0], r[1], r[2], r[3], r[4], r[5], 100 * r[6], 100 * r[7]))
-    note = ("%d steps, best of %d runs, 1 OpenMP thread per rank, --bind-to core; load average "
+        lines.append("| %s | %s | %d | %d | %.3f | %.3f | %.3f | %.0f%% | %.0f%% |"
+                     % (r[0], r[1], r[2], r[3], r[4], r[5], r[6], 100 * r[7], 100 * r[8]))
+    note = ("%d steps, %d runs of each (best and median rows: a vCPU's speed drifts between runs), 1 OpenMP thread per rank, --bind-to core; load average "
             "%s before, %s after (2 cores)." % (a.steps, a.runs, load_before, loadavg()))
     text = "\n".join(lines) + "\n\n" + note + "\n"
     print(text, end="")
