@@ -32,12 +32,19 @@ std::string builtin_name(const Call& c) {
   return c.builtin.empty() ? c.callee : c.builtin;
 }
 
-/// True when `e` calls a pair interaction (a `fn` call's expansion included).
-bool contains_pair(const Expr& e) {
-  if (const auto* c = std::get_if<Call>(&e.node); c && c->kind == CallKind::pair) return true;
+/// True when `e` calls something of `kind` (a `fn` call's expansion included).
+bool contains_call(const Expr& e, CallKind kind) {
+  if (const auto* c = std::get_if<Call>(&e.node); c && c->kind == kind) return true;
   bool found = false;
-  for_each_child(e, [&](const Expr& ch) { found = found || contains_pair(ch); });
+  for_each_child(e, [&](const Expr& ch) { found = found || contains_call(ch, kind); });
   return found;
+}
+
+bool contains_pair(const Expr& e) {
+  return contains_call(e, CallKind::pair);
+}
+bool contains_reduction(const Expr& e) {
+  return contains_call(e, CallKind::reduction);
 }
 
 bool same_expr(const Program& p, const Expr* a, const Expr* b);
@@ -402,14 +409,6 @@ class Lowerer {
       if (h.sum_reads.at_j.count(target) || target == out_.r_symbol) return false;
     }
     return false;
-  }
-
-  static bool contains_reduction(const Expr& e) {
-    if (const auto* c = std::get_if<Call>(&e.node); c && c->kind == CallKind::reduction)
-      return true;
-    bool found = false;
-    for_each_child(e, [&](const Expr& ch) { found = found || contains_reduction(ch); });
-    return found;
   }
 
   /// What the pair sums called in `e` read (their instances' lets, radii and summands).

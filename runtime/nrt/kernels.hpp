@@ -26,15 +26,6 @@ namespace nrt::kernels {
 
 namespace detail {
 inline constexpr double pi = 3.14159265358979323846;
-/// 1 / x^Dim.
-template <int Dim>
-constexpr double inv_pow(double x) {
-  static_assert(Dim >= 1 && Dim <= 3, "kernels exist for 1, 2 and 3 dimensions");
-  const double i = 1.0 / x;
-  if constexpr (Dim == 1) return i;
-  if constexpr (Dim == 2) return i * i;
-  if constexpr (Dim == 3) return i * i * i;
-}
 /// i^Dim (i = 1/h: the kernels' normalisation).
 template <int Dim>
 constexpr double pow_of(double i) {
@@ -42,6 +33,11 @@ constexpr double pow_of(double i) {
   if constexpr (Dim == 1) return i;
   if constexpr (Dim == 2) return i * i;
   if constexpr (Dim == 3) return i * i * i;
+}
+/// 1 / x^Dim.
+template <int Dim>
+constexpr double inv_pow(double x) {
+  return pow_of<Dim>(1.0 / x);
 }
 template <int Dim>
 constexpr double pick(double c1, double c2, double c3) {
