@@ -88,12 +88,19 @@ fuzz_flags() {
   esac
 }
 
+# libFuzzer's per-input time limit. fuzz_snapshot waits for the forked .h5 child, which
+# read_snapshot itself kills after 60 s (plus 1 s per 4 MiB: child_read_bound_ms) and reports as
+# "timed out": a libhdf5 hang on a corrupted file is that clean error, so the parent gets 75 s.
+default_timeout() {
+  if [ "$1" = snapshot ] && [ "$no_h5" = 0 ]; then echo 75; else echo 10; fi
+}
+
 # One target: libFuzzer on the persistent corpus + the seeds + the regression inputs.
 fuzz_one() {
   local t=$1
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
   "$build/bin/fuzz_$t" "$build/corpus/$t" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
-    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${max_len:-$(default_max_len "$t")}" \
+    -max_total_time="$seconds" -timeout="$(default_timeout "$t")" -rss_limit_mb=2048 -max_len="${max_len:-$(default_max_len "$t")}" \
     -seed="$seed" $(fuzz_flags "$t") -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
 }
 

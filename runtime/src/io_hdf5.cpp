@@ -26,53 +26,15 @@
 
 #include <fmt/format.h>
 
+#include "h5_handle.hpp"
 #include "io_detail.hpp"
 
 namespace nrt::io {
 namespace {
 
-/// An HDF5 identifier closed by its close function.
-class H5 {
- public:
-  H5() = default;
-  H5(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  H5(H5&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
-  H5& operator=(H5&& o) noexcept {
-    std::swap(id_, o.id_);
-    std::swap(close_, o.close_);
-    return *this;
-  }
-  H5(const H5&) = delete;
-  H5& operator=(const H5&) = delete;
-  ~H5() { reset(); }
-  bool reset() {
-    const bool ok = id_ < 0 || close_(id_) >= 0;
-    id_ = H5I_INVALID_HID;
-    return ok;
-  }
-  explicit operator bool() const { return id_ >= 0; }
-  hid_t get() const { return id_; }
-
- private:
-  hid_t id_ = H5I_INVALID_HID;
-  herr_t (*close_)(hid_t) = nullptr;
-};
-
-/// Silences HDF5's automatic error printing while it lives (errors become our messages).
-class Quiet {
- public:
-  Quiet() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~Quiet() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  Quiet(const Quiet&) = delete;
-  Quiet& operator=(const Quiet&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
+using h5::H5;
+using h5::Quiet;
+using h5::untimed;
 
 H5 open_file(const std::string& path, unsigned flags) {
   H5 fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
@@ -84,9 +46,9 @@ bool write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t me
                    const void* data, hsize_t rows, hsize_t cols) {
   const hsize_t dims[2] = {rows, cols};
   H5 space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
-  H5 set(
-      H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      H5Dclose);
+  H5 set(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT,
+                    untimed(H5P_DATASET_CREATE).get(), H5P_DEFAULT),
+         H5Dclose);
   static const double dummy = 0;
   return set && H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT,
                          rows == 0 ? &dummy : data) >= 0;
@@ -385,7 +347,9 @@ std::optional<Error> H5Series::append(const SnapshotView& s) {
   bool ok = ensure_vertices(file.get(), s.n);
   std::string grid;
   if (ok) {
-    H5 group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    H5 group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, untimed(H5P_GROUP_CREATE).get(),
+                        H5P_DEFAULT),
+             H5Gclose);
     ok = group && write_step_arrays(group.get(), s) && write_step_attributes(group.get(), s);
     group.reset();
     if (ok) grid = grid_xml(file.get(), base_name(path_), name);

@@ -2,9 +2,10 @@
 // binary) and HDF5. The first byte picks the kind (even: .vtk, odd: .h5); the rest is the file.
 // read_snapshot reads an .h5 in a forked child first (libhdf5 1.10 itself crashes on some
 // corrupted files, tests/fuzz/known_crashes/): a child killed by SIGSEGV/SIGBUS/SIGFPE/SIGILL is
-// the library's crash and a clean Error; a child that ended another way (an abort: a sanitizer
-// report or an assert in our reader, or a non-zero exit) is a finding here. The child's stderr is
-// discarded: reproduce with NAUT_FUZZ_H5_DIRECT=1, which reads the .h5 in this process.
+// the library's crash and a clean Error, and so is an ASan report in the child whose every stack
+// starts in libhdf5 (on_asan_report); a child that ended another way (an abort: a sanitizer
+// report in our code or an assert in our reader, or a non-zero exit) is a finding here. The child's
+// stderr is discarded: reproduce with NAUT_FUZZ_H5_DIRECT=1, which reads the .h5 in this process.
 // With NAUT_FUZZ_NO_H5=1 every input is read as .vtk (no fork per input: faster).
 // A snapshot that reads must be self-consistent (sizes match n and the dimension).
 #include <cstddef>
@@ -14,9 +15,24 @@
 #include <string>
 #include <variant>
 
+#include "asan_report.hpp"
 #include "fuzz_common.hpp"
 #include "io_detail.hpp"
 #include "nrt/io.hpp"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define NAUT_FUZZ_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define NAUT_FUZZ_ASAN 1
+#endif
+#endif
+#ifdef NAUT_FUZZ_ASAN
+#include <sanitizer/asan_interface.h>
+#include <unistd.h>
+
+#include <csignal>
+#endif
 
 namespace {
 bool consistent(const nrt::io::Snapshot& s) {
@@ -27,6 +43,20 @@ bool consistent(const nrt::io::Snapshot& s) {
     if (f.data.size() != s.n * static_cast<std::size_t>(f.dim_components)) return false;
   return true;
 }
+#ifdef NAUT_FUZZ_ASAN
+pid_t harness_pid = 0;
+
+/// ASan's report callback. In the forked child that reads an .h5 (read_snapshot), a memory error
+/// inside libhdf5 is the library crashing on a corrupted file, which without ASan is at best an
+/// unnoticed over-read and at worst a SIGSEGV: end the child with SIGSEGV, which read_snapshot
+/// reports as "the HDF5 library crashed reading it". Any other report (in our code, or in this
+/// process) stays a finding.
+void on_asan_report(const char* report) {
+  if (getpid() == harness_pid || !naut::fuzz::all_stacks_in_libhdf5(report)) return;
+  std::signal(SIGSEGV, SIG_DFL);
+  std::raise(SIGSEGV);
+}
+#endif
 }  // namespace
 
 // libhdf5 trusts sizes read from the file and mallocs them (0xcc6e96b9cc6e96b9 bytes in
@@ -48,6 +78,14 @@ extern "C" const char* __lsan_default_suppressions() {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0 || size > 512 * 1024) return -1;
+#ifdef NAUT_FUZZ_ASAN
+  static const bool hooked = [] {
+    harness_pid = getpid();
+    __asan_set_error_report_callback(on_asan_report);
+    return true;
+  }();
+  (void)hooked;
+#endif
   static const std::string vtk = naut::fuzz::scratch_path(".vtk");
   static const std::string h5 = naut::fuzz::scratch_path(".h5");
   static const bool no_h5 = std::getenv("NAUT_FUZZ_NO_H5") != nullptr;

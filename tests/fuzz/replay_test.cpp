@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "asan_report.hpp"
 #include "nrt/io.hpp"
 
 extern "C" int naut_fuzz_ntl(const std::uint8_t* data, std::size_t size);
@@ -120,6 +121,47 @@ TEST(FuzzKnownCrashes, CorruptHdf5FilesAreCleanErrors) {
   if (asan) {
     EXPECT_GE(crashes, 1) << "no known crash crashed libhdf5 in the child under ASan";
   }
+}
+
+// fuzz_snapshot's child classifies an ASan report by where each stack starts (asan_report.hpp).
+// The access and allocation stacks below are the ones CI's finding of 2026-12-14 printed
+// (regressions/snapshot/hdf5-attr-heap-overread.bin), shortened.
+constexpr const char* overread_in_libhdf5 =
+    "==1608==ERROR: AddressSanitizer: heap-buffer-overflow on address 0x616000000eb0\n"
+    "READ of size 4 at 0x616000000eb0 thread T0\n"
+    "    #0 0x563944d3d3b3 in __interceptor_memcpy (/b/bin/fuzz_snapshot+0xdf3b3)\n"
+    "    #1 0x7fd4c2990f18  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x190f18)\n"
+    "    #2 0x7fd4c29b4ca4 in H5O__msg_iterate_real (/lib/x86_64-linux-gnu/libhdf5_serial.so.103)\n"
+    "    #8 0x563944e01fd4 in nrt::io::read_attributes(long) /w/runtime/src/io_hdf5.cpp:237:3\n"
+    "\n"
+    "0x616000000eb0 is located 8 bytes to the right of 552-byte region\n"
+    "allocated by thread T0 here:\n"
+    "    #0 0x563944da5fae in malloc (/b/bin/fuzz_snapshot+0x147fae)\n"
+    "    #1 0x7fd4c29233e4  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x1233e4)\n"
+    "\n"
+    "SUMMARY: AddressSanitizer: heap-buffer-overflow\n";
+
+TEST(FuzzAsanReport, LibraryFaultOnItsOwnMemory) {
+  EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(overread_in_libhdf5));
+}
+
+TEST(FuzzAsanReport, LibraryWritingOurBufferIsOurs) {
+  std::string report = overread_in_libhdf5;
+  const std::string alloc =
+      "    #1 0x7fd4c29233e4  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x1233e4)";
+  report.replace(
+      report.find(alloc), alloc.size(),
+      "    #1 0x5639 in std::vector<double>::resize(unsigned long) /usr/include/c++/12/bits/"
+      "stl_vector.h:1011");
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(report));
+}
+
+TEST(FuzzAsanReport, FaultInOurCodeIsOurs) {
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(
+      "READ of size 8 at 0x6 thread T0\n"
+      "    #0 0x5639 in nrt::io::read_dataset(long, char const*) /w/runtime/src/io_hdf5.cpp:120:9\n"
+      "    #1 0x7fd4 in H5Literate2 (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x1)\n"));
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5("no stack at all\n"));
 }
 
 }  // namespace

@@ -14,47 +14,15 @@
 #include <vector>
 
 #include "nrt/mpi/io.hpp"
+#include "src/h5_handle.hpp"
 #include "src/io_detail.hpp"
 
 namespace nrt::mpi {
 namespace {
 
-class H5 {
- public:
-  H5(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  H5(H5&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = H5I_INVALID_HID; }
-  H5& operator=(H5&&) = delete;
-  H5(const H5&) = delete;
-  H5& operator=(const H5&) = delete;
-  ~H5() { reset(); }
-  bool reset() {
-    const bool ok = id_ < 0 || close_(id_) >= 0;
-    id_ = H5I_INVALID_HID;
-    return ok;
-  }
-  explicit operator bool() const { return id_ >= 0; }
-  hid_t get() const { return id_; }
-
- private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-/// HDF5's error printing off while it lives.
-class Quiet {
- public:
-  Quiet() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~Quiet() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-  Quiet(const Quiet&) = delete;
-  Quiet& operator=(const Quiet&) = delete;
-
- private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
+using io::h5::H5;
+using io::h5::Quiet;
+using io::h5::untimed;
 
 H5 file_access(const Comm& c) {
   H5 fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
@@ -82,9 +50,9 @@ bool write_rows(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_t
   const int rank = cols == 0 ? 1 : 2;
   const hsize_t dims[2] = {total, cols}, count[2] = {n, cols}, start[2] = {offset, 0};
   H5 fspace(H5Screate_simple(rank, dims, nullptr), H5Sclose);
-  H5 set(
-      H5Dcreate2(loc, name.c_str(), file_type, fspace.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-      H5Dclose);
+  H5 set(H5Dcreate2(loc, name.c_str(), file_type, fspace.get(), H5P_DEFAULT,
+                    untimed(H5P_DATASET_CREATE).get(), H5P_DEFAULT),
+         H5Dclose);
   if (!set) return false;
   if (total == 0) return true;  // a collective write of nothing fails (mpi.md, pitfall 1)
   H5 mspace(H5Screate_simple(rank, count, nullptr), H5Sclose);
@@ -333,7 +301,9 @@ std::optional<io::Error> H5Series::append(const io::SnapshotView& s) {
     ok = ensure_vertices(file.get(), rows);
   }
   if (ok) {
-    H5 group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    H5 group(H5Gcreate2(file.get(), name.c_str(), H5P_DEFAULT, untimed(H5P_GROUP_CREATE).get(),
+                        H5P_DEFAULT),
+             H5Gclose);
     ok = group && write_arrays(group.get(), s, rows) && write_attributes(group.get(), s);
   }
   ok = file && H5Fflush(file.get(), H5F_SCOPE_GLOBAL) >= 0 && file.reset() && ok;

@@ -127,6 +127,26 @@ TEST(RoundTripHdf5, RestartReplacesLaterStepsAndKeepsEarlierOnes) {
   EXPECT_EQ(error_of(read_snapshot(path)), path + ": no complete output step");
 }
 
+// The writer records no object times (h5_handle.hpp, untimed), so the same data give the same
+// bytes whenever they are written: a group's and a dataset's times read back as 0.
+TEST(RoundTripHdf5, ObjectsCarryNoTimestamps) {
+  TempDir dir;
+  const std::string path = dir.file("c.h5");
+  H5Series series;
+  ASSERT_EQ(series.open(path), std::nullopt);
+  ASSERT_EQ(series.append(make_snapshot(2, 3).view()), std::nullopt);
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  ASSERT_GE(file, 0);
+  for (const char* object : {"step_000042", "step_000042/r", "step_000042/id"}) {
+    SCOPED_TRACE(object);
+    H5O_info_t info{};
+    ASSERT_GE(H5Oget_info_by_name2(file, object, &info, H5O_INFO_TIME, H5P_DEFAULT), 0);
+    EXPECT_EQ(info.ctime, 0);
+    EXPECT_EQ(info.mtime, 0);
+  }
+  H5Fclose(file);
+}
+
 TEST(RoundTripHdf5, IncompleteGroupIsIgnoredAndReported) {
   TempDir dir;
   const std::string path = dir.file("c.h5");
