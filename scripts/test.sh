@@ -26,7 +26,8 @@ if [[ "${NAUT_ASAN:-0}" == 1 ]]; then
     rm -rf build/ci-asan
   fi
   cmake --preset ci-asan >/dev/null
-  cmake --build --preset ci-asan -j "$jobs"
+  # Only what this pass runs: the unit and golden suites and the fuzz targets (tests/CMakeLists.txt).
+  cmake --build --preset ci-asan -j "$jobs" --target naut_sanitized
   # The sanitizer pass covers the compiler and runtime tests; e2e cases are compiled
   # by nautc itself and are checked under the release build.
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -10,7 +10,14 @@ function(naut_gtest name label)
   naut_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${ARG_PROPERTIES}
                        DISCOVERY_TIMEOUT 60)
+  if(label STREQUAL "unit" OR label STREQUAL "golden")
+    add_dependencies(naut_sanitized ${name})
+  endif()
 endfunction()
+
+# naut_sanitized: what the sanitizer pass of scripts/test.sh runs (the unit and golden suites and,
+# with NAUT_FUZZ, the fuzz targets), so that tree builds nothing it does not run.
+add_custom_target(naut_sanitized)
 
 # fuzz/ builds only with NAUT_FUZZ (clang), mpi/ only with NAUT_WITH_MPI; each folder decides.
 # NAUT_E2E_TESTS=OFF leaves out the folders that only hold cases compiled by nautc (the

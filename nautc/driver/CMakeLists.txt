@@ -23,5 +23,19 @@ naut_warnings(nautc)
 # bin/nautc needs libnrt.a beside it in ../lib (the build tree already has it there).
 add_dependencies(nautc nrt)
 
+# The precompiled runtime header for the default flags (lib/pch/, ~50 MB): `nautc prepare`,
+# again whenever nautc or a runtime header changes (its directory is keyed by their contents, so a
+# stale one is never used; driver/build.hpp).
+file(GLOB_RECURSE naut_runtime_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/nrt/*.hpp)
+set(naut_pch_stamp ${CMAKE_BINARY_DIR}/lib/pch.stamp)
+add_custom_command(OUTPUT ${naut_pch_stamp}
+  COMMAND nautc prepare
+  COMMAND ${CMAKE_COMMAND} -E touch ${naut_pch_stamp}
+  DEPENDS nautc ${naut_runtime_headers}
+  COMMENT "Precompiling the runtime header for case builds (nautc prepare)"
+  VERBATIM)
+add_custom_target(nautc_pch ALL DEPENDS ${naut_pch_stamp})
+
 install(TARGETS nautc RUNTIME DESTINATION bin)
 install(TARGETS nrt ARCHIVE DESTINATION lib)
+install(CODE "execute_process(COMMAND \"\${CMAKE_INSTALL_PREFIX}/bin/nautc\" prepare)")

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -68,9 +69,10 @@ std::string with_optional_headers(std::string source) {
   if (source.find("nrt::eigvals(") == std::string::npos ||
       source.find("#include \"nrt/linalg.hpp\"") != std::string::npos)
     return source;
-  std::size_t at = source.find("#include \"nrt/");
-  if (at == std::string::npos) at = source.find("#include");
-  if (at == std::string::npos) at = 0;
+  // After nrt/case.hpp, which must stay the first #include (the precompiled header).
+  const std::string first = "#include \"nrt/case.hpp\"\n";
+  std::size_t at = source.find(first);
+  at = at == std::string::npos ? 0 : at + first.size();
   source.insert(at, "#include \"nrt/linalg.hpp\"  // eigvals(): Eigen\n");
   return source;
 }
@@ -176,14 +178,82 @@ int deliver(const std::string& exe, const std::string& out_path, std::ostream& e
 
 }  // namespace
 
+std::string pch_root(const Layout& layout) {
+  return parent_dir(layout.libnrt) + "/pch";
+}
+
+std::string pch_dir(const Layout& layout, const std::vector<std::string>& flags,
+                    const std::string& version, const std::string& headers) {
+  return pch_root(layout) + "/" + digest({join(flags), version, headers});
+}
+
+namespace {
+
+/// GCC looks for DIR/nrt/case.hpp.gch in each include directory before DIR/nrt/case.hpp; clang
+/// does not, so only GCC gets one.
+bool compiler_is_gcc(const std::string& version) {
+  return version.find("clang") == std::string::npos &&
+         (version.find("g++") != std::string::npos || version.find("GCC") != std::string::npos ||
+          version.find("Free Software Foundation") != std::string::npos);
+}
+
+/// `flags` with DIR (a prepared precompiled header) searched before the runtime directory, or
+/// unchanged when there is none for exactly these flags, compiler and headers.
+std::vector<std::string> with_pch(std::vector<std::string> flags, const Layout& layout,
+                                  const std::string& version, const std::string& headers,
+                                  bool verbose, std::ostream& err) {
+  const std::string dir = pch_dir(layout, flags, version, headers);
+  if (::access((dir + "/nrt/case.hpp.gch").c_str(), R_OK) != 0) return flags;
+  const auto at = std::find(flags.begin(), flags.end(), "-I" + layout.runtime_dir);
+  if (at == flags.end()) return flags;
+  flags.insert(at, "-I" + dir);
+  if (verbose) err << "nautc: precompiled runtime header: " << dir << "\n";
+  return flags;
+}
+
+}  // namespace
+
+int prepare_pch(const Layout& layout, const BuildOptions& opts, std::ostream& err) {
+  const std::vector<std::string> flags = compile_flags(layout, opts);
+  const std::string version = program_output({flags.front(), "--version"});
+  if (!compiler_is_gcc(version)) return 0;
+  const std::string root = pch_root(layout);
+  const std::string dir = pch_dir(layout, flags, version, headers_identity(layout, opts.mpi));
+  std::error_code ec;
+  if (::access((dir + "/nrt/case.hpp.gch").c_str(), R_OK) != 0) {
+    const std::string tmp = root + "/tmp." + std::to_string(::getpid());
+    fs::remove_all(tmp, ec);
+    if (std::string e = make_directories(tmp + "/nrt"); !e.empty()) {
+      err << "nautc: note: no precompiled runtime header (" << e << "); builds work without it\n";
+      return 0;
+    }
+    std::vector<std::string> cmd = flags;
+    cmd.insert(cmd.end(), {"-x", "c++-header", layout.runtime_dir + "/nrt/case.hpp", "-o",
+                           tmp + "/nrt/case.hpp.gch"});
+    const RunResult rr = run_program(cmd, tmp + "/compile.log");
+    if (!rr.started || rr.exit_code != 0) {
+      err << "nautc: note: could not precompile the runtime header (log: " << tmp
+          << "/compile.log); builds work without it\n";
+      return 0;
+    }
+    fs::rename(tmp, dir, ec);  // a concurrent `prepare` may have won: then keep its copy
+    if (ec) fs::remove_all(tmp, ec);
+  }
+  // One per flag set and header version is enough: drop the stale ones (~50 MB each).
+  for (const auto& entry : fs::directory_iterator(root, ec))
+    if (entry.path().string() != dir && !entry.path().filename().string().starts_with("tmp."))
+      fs::remove_all(entry.path(), ec);
+  return 0;
+}
+
 int build_executable(const std::string& source, const std::string& out_path, const Layout& layout,
                      const BuildOptions& opts, std::ostream& err) {
   const std::vector<std::string> flags = compile_flags(layout, opts);
   const std::string version = program_output({flags.front(), "--version"});
   std::string archives;
   for (const auto& a : runtime_archives(layout, opts.mpi)) archives += file_identity(a) + ";";
-  const std::string key =
-      digest({source, join(flags), version, archives, headers_identity(layout, opts.mpi)});
+  const std::string headers = headers_identity(layout, opts.mpi);
+  const std::string key = digest({source, join(flags), version, archives, headers});
   const std::string cached_exe = cache_root() + "/" + key + "/case";
   if (::access(cached_exe.c_str(), X_OK) == 0) {
     if (opts.verbose) err << "nautc: cache hit: " << cached_exe << "\n";
@@ -194,7 +264,10 @@ int build_executable(const std::string& source, const std::string& out_path, con
     err << "nautc: error: cannot create a build directory\n";
     return 3;
   }
-  if (int code = compile_in(dir, source, flags, layout, opts, err); code != 0) return code;
+  // The precompiled header changes how fast the compiler runs, not what it produces: not in the
+  // key.
+  const auto cmd = with_pch(flags, layout, version, headers, opts.verbose, err);
+  if (int code = compile_in(dir, source, cmd, layout, opts, err); code != 0) return code;
   const int code = deliver(dir + "/case", out_path, err);
   if (dir.rfind("/tmp/nautc-build-", 0) == 0) {  // not a cache entry: nothing to keep
     std::error_code ec;

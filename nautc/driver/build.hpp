@@ -31,12 +31,26 @@ struct BuildOptions {
 std::vector<std::string> runtime_archives(const Layout& layout, bool mpi);
 
 /// `source` with the optional runtime headers it needs and the code generator does not include:
-/// nrt/linalg.hpp (Eigen) when it calls nrt::eigvals(), inserted before its first runtime
-/// #include. Other sources are returned unchanged (they never pay for Eigen).
+/// nrt/linalg.hpp (Eigen) when it calls nrt::eigvals(), inserted after nrt/case.hpp (which stays
+/// the first #include, for the precompiled header). Other sources are returned unchanged (they
+/// never pay for Eigen).
 std::string with_optional_headers(std::string source);
 
 /// The compiler command (without source and output): what the cache key is made of.
 std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions& opts);
+
+/// The precompiled runtime header (nrt/case.hpp.gch) for exactly these flags, compiler `--version`
+/// text and runtime headers: LIB/pch/<digest>/ beside libnrt.a. A header edit, another compiler
+/// or other flags give another directory, so a stale one is never used.
+std::string pch_dir(const Layout& layout, const std::vector<std::string>& flags,
+                    const std::string& version, const std::string& headers);
+
+/// `nautc prepare` (run by the build and by `cmake --install`): precompiles nrt/case.hpp for the
+/// flags of `opts` (the defaults: -O3 -march=native) with GCC, into pch_dir, and removes other
+/// versions. Builds with exactly those flags then skip parsing the runtime headers (about a
+/// quarter of a first build); any other build compiles as before. Never fails: a compiler
+/// that cannot precompile only costs that time (a note on `err`). Returns 0.
+int prepare_pch(const Layout& layout, const BuildOptions& opts, std::ostream& err);
 
 int build_executable(const std::string& source, const std::string& out_path, const Layout& layout,
                      const BuildOptions& opts, std::ostream& err);

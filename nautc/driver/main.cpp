@@ -40,6 +40,20 @@ int run_import(int argc, char** argv) {
   return naut::driver::import_command(path, out, std::cout, std::cerr);
 }
 
+int run_prepare(int argc, char** argv) {
+  CLI::App app{
+      "nautc prepare: precompile the runtime header for the default build flags (the build and "
+      "`cmake --install` run it; optional: builds work without it, only slower)",
+      "nautc prepare"};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  return naut::driver::prepare_pch(naut::driver::find_layout(), naut::driver::BuildOptions{},
+                                   std::cerr);
+}
+
 int run_compile(int argc, char** argv) {
   CLI::App app{
       "nautc: compile a Nauticle case (.ntl) into an OpenMP executable\n\n"
@@ -48,7 +62,8 @@ int run_compile(int argc, char** argv) {
       "  nautc CASE.ntl --emit-cpp FILE    write the generated C++\n"
       "  nautc CASE.ntl --emit-project DIR write a standalone CMake project\n"
       "  nautc check CASE.ntl              diagnostics only\n"
-      "  nautc import CASE.xml -o CASE.ntl convert an original Nauticle XML case\n",
+      "  nautc import CASE.xml -o CASE.ntl convert an original Nauticle XML case\n"
+      "  nautc prepare                     precompile the runtime header (faster first builds)\n",
       "nautc"};
   CompileArgs a;
   bool version = false, no_native = false, no_fusion = false, no_line = false;
@@ -95,6 +110,7 @@ int main(int argc, char** argv) {
     const std::string sub = argv[1];
     if (sub == "check") return run_check(argc - 1, argv + 1);
     if (sub == "import") return run_import(argc - 1, argv + 1);
+    if (sub == "prepare") return run_prepare(argc - 1, argv + 1);
   }
   return run_compile(argc, argv);
 }

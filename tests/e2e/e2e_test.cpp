@@ -329,6 +329,27 @@ TEST_F(E2E, SecondBuildIsACacheHit) {
                                   std::to_string(std::chrono::duration<double>(t2 - t1).count()));
 }
 
+// The build prepared the precompiled runtime header (nautc prepare, lib/pch/); a default build
+// (-O3 -march=native) puts it on the command line, and GCC really uses it ("! …case.hpp.gch" in
+// its -H include trace), rather than silently falling back to the header.
+TEST_F(E2E, DefaultBuildsUseThePrecompiledRuntimeHeader) {
+  Result built = nautc_run("periodic.ntl -o a -v", dir_ + "/cache");
+  ASSERT_EQ(built.code, 0) << built.err;
+  EXPECT_THAT(built.err, HasSubstr("nautc: precompiled runtime header: "));
+  const std::string marker = "nautc: cache miss: compiling: ";
+  const auto at = built.err.find(marker);
+  ASSERT_NE(at, std::string::npos) << built.err;
+  const std::string cmd =
+      built.err.substr(at + marker.size(), built.err.find('\n', at) - at - marker.size());
+  const auto out = cmd.find(" -o ");
+  ASSERT_NE(out, std::string::npos) << cmd;
+  Result trace = run(dir_, cmd.substr(0, out) + " -fsyntax-only -H");
+  ASSERT_EQ(trace.code, 0) << trace.out << trace.err;
+  EXPECT_THAT(trace.err, HasSubstr("! "));
+  EXPECT_THAT(trace.err, HasSubstr("/nrt/case.hpp.gch"));
+  EXPECT_THAT(run(dir_, "./a --quiet --out out").code, 0);
+}
+
 TEST_F(E2E, CompilerFailureIsReportedAsAnInternalError) {
   const std::string fake = dir_ + "/fake-cxx";
   std::ofstream(fake) << "#!/bin/sh\n"

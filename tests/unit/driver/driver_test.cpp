@@ -185,6 +185,20 @@ TEST(Commands, CheckOfAMissingFileIsExitOne) {
   EXPECT_THAT(err.str(), HasSubstr("cannot read '/no/such.ntl'"));
 }
 
+// The precompiled header's directory is keyed by everything that makes it valid: the flags, the
+// compiler and the runtime headers' contents.
+TEST(Build, PrecompiledHeaderDirectoryChangesWithFlagsCompilerAndHeaders) {
+  Layout l;
+  l.libnrt = "/x/lib/libnrt.a";
+  const std::vector<std::string> flags = {"c++", "-O3", "-march=native"};
+  const std::string base = pch_dir(l, flags, "g++ 12", "headers v1");
+  EXPECT_EQ(base.rfind("/x/lib/pch/", 0), 0u) << base;
+  EXPECT_EQ(pch_dir(l, flags, "g++ 12", "headers v1"), base);
+  EXPECT_NE(pch_dir(l, {"c++", "-O1", "-march=native"}, "g++ 12", "headers v1"), base);
+  EXPECT_NE(pch_dir(l, flags, "g++ 13", "headers v1"), base);
+  EXPECT_NE(pch_dir(l, flags, "g++ 12", "headers v2"), base);
+}
+
 TEST(Build, EigenIsIncludedOnlyByCasesThatCallEigvals) {
   const std::string plain = "// banner\n#include <cmath>\n#include \"nrt/case.hpp\"\nint x;\n";
   EXPECT_EQ(with_optional_headers(plain), plain);
@@ -192,8 +206,8 @@ TEST(Build, EigenIsIncludedOnlyByCasesThatCallEigvals) {
       "// banner\n#include <cmath>\n#include \"nrt/case.hpp\"\n"
       "V e = nrt::eigvals(A);\n";
   EXPECT_EQ(with_optional_headers(eig),
-            "// banner\n#include <cmath>\n#include \"nrt/linalg.hpp\"  // eigvals(): Eigen\n"
-            "#include \"nrt/case.hpp\"\nV e = nrt::eigvals(A);\n");
+            "// banner\n#include <cmath>\n#include \"nrt/case.hpp\"\n"
+            "#include \"nrt/linalg.hpp\"  // eigvals(): Eigen\nV e = nrt::eigvals(A);\n");
   const std::string has = with_optional_headers(eig);
   EXPECT_EQ(with_optional_headers(has), has);  // never twice
   // The Eigen include path is on every case's command line (it costs nothing unused).
