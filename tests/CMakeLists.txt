@@ -35,3 +35,17 @@ endforeach()
 if(NAUT_WITH_MPI)
   add_subdirectory(mpi)
 endif()
+
+# Most end-to-end tests build their cases with `--no-native --opt 1`: a precompiled runtime header
+# for that flag set too (nautc/driver/CMakeLists.txt prepares the default one).
+if(NAUT_E2E_TESTS)
+  file(GLOB_RECURSE naut_test_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/runtime/nrt/*.hpp)
+  set(naut_test_pch_stamp ${CMAKE_BINARY_DIR}/lib/pch-tests.stamp)
+  add_custom_command(OUTPUT ${naut_test_pch_stamp}
+    COMMAND nautc prepare --no-native --opt 1
+    COMMAND ${CMAKE_COMMAND} -E touch ${naut_test_pch_stamp}
+    DEPENDS nautc ${naut_test_headers}
+    COMMENT "Precompiling the runtime header for the tests' builds (--no-native --opt 1)"
+    VERBATIM)
+  add_custom_target(naut_tests_pch ALL DEPENDS ${naut_test_pch_stamp})
+endif()

@@ -219,6 +219,7 @@ int prepare_pch(const Layout& layout, const BuildOptions& opts, std::ostream& er
   if (!compiler_is_gcc(version)) return 0;
   const std::string root = pch_root(layout);
   const std::string dir = pch_dir(layout, flags, version, headers_identity(layout, opts.mpi));
+  const std::string flag_set = join(flags) + "\n" + version;
   std::error_code ec;
   if (::access((dir + "/nrt/case.hpp.gch").c_str(), R_OK) != 0) {
     const std::string tmp = root + "/tmp." + std::to_string(::getpid());
@@ -230,6 +231,7 @@ int prepare_pch(const Layout& layout, const BuildOptions& opts, std::ostream& er
     std::vector<std::string> cmd = flags;
     cmd.insert(cmd.end(), {"-x", "c++-header", layout.runtime_dir + "/nrt/case.hpp", "-o",
                            tmp + "/nrt/case.hpp.gch"});
+    write_file_atomic(tmp + "/flags.txt", flag_set);
     const RunResult rr = run_program(cmd, tmp + "/compile.log");
     if (!rr.started || rr.exit_code != 0) {
       err << "nautc: note: could not precompile the runtime header (log: " << tmp
@@ -239,10 +241,13 @@ int prepare_pch(const Layout& layout, const BuildOptions& opts, std::ostream& er
     fs::rename(tmp, dir, ec);  // a concurrent `prepare` may have won: then keep its copy
     if (ec) fs::remove_all(tmp, ec);
   }
-  // One per flag set and header version is enough: drop the stale ones (~50 MB each).
-  for (const auto& entry : fs::directory_iterator(root, ec))
-    if (entry.path().string() != dir && !entry.path().filename().string().starts_with("tmp."))
-      fs::remove_all(entry.path(), ec);
+  // One per flag set is enough: drop this flag set's older ones (other headers; ~50 MB each).
+  for (const auto& entry : fs::directory_iterator(root, ec)) {
+    if (entry.path().string() == dir || entry.path().filename().string().starts_with("tmp."))
+      continue;
+    const ReadResult old = read_text_file((entry.path() / "flags.txt").string());
+    if (old.text && *old.text == flag_set) fs::remove_all(entry.path(), ec);
+  }
   return 0;
 }
 

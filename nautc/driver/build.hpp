@@ -45,11 +45,12 @@ std::vector<std::string> compile_flags(const Layout& layout, const BuildOptions&
 std::string pch_dir(const Layout& layout, const std::vector<std::string>& flags,
                     const std::string& version, const std::string& headers);
 
-/// `nautc prepare` (run by the build and by `cmake --install`): precompiles nrt/case.hpp for the
-/// flags of `opts` (the defaults: -O3 -march=native) with GCC, into pch_dir, and removes other
-/// versions. Builds with exactly those flags then skip parsing the runtime headers (about a
-/// quarter of a first build); any other build compiles as before. Never fails: a compiler
-/// that cannot precompile only costs that time (a note on `err`). Returns 0.
+/// `nautc prepare [--opt L] [--no-native]` (the build and `cmake --install` run it for the
+/// defaults, -O3 -march=native; the tests' CMake also for their `--no-native --opt 1`):
+/// precompiles nrt/case.hpp for the flags of `opts` with GCC into pch_dir (with a flags.txt), and
+/// removes that flag set's older versions. Builds with exactly those flags then skip parsing the
+/// runtime headers (about a quarter of a first build); any other build compiles as before. Never
+/// fails: a compiler that cannot precompile only costs that time (a note on `err`). Returns 0.
 int prepare_pch(const Layout& layout, const BuildOptions& opts, std::ostream& err);
 
 int build_executable(const std::string& source, const std::string& out_path, const Layout& layout,

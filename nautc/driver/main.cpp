@@ -45,13 +45,19 @@ int run_prepare(int argc, char** argv) {
       "nautc prepare: precompile the runtime header for the default build flags (the build and "
       "`cmake --install` run it; optional: builds work without it, only slower)",
       "nautc prepare"};
+  naut::driver::BuildOptions opts;
+  bool no_native = false;
+  app.add_option("--opt", opts.opt, "for builds with this -O level (default 3)")
+      ->check(CLI::IsMember({"0", "1", "2", "3", "s", "fast", "g"}));
+  app.add_flag("--no-native", no_native, "for builds with --no-native");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 1;
   }
-  return naut::driver::prepare_pch(naut::driver::find_layout(), naut::driver::BuildOptions{},
-                                   std::cerr);
+  opts.opt_given = app.count("--opt") > 0;
+  opts.native = !no_native;
+  return naut::driver::prepare_pch(naut::driver::find_layout(), opts, std::cerr);
 }
 
 int run_compile(int argc, char** argv) {
