@@ -46,6 +46,28 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
   return false;
 }
 
+/// True when a cells loop can test its radii on d2 = |r_ij|^2 instead of d_ij (no square root
+/// per candidate): every radius is the same at every pair of the loop (a constant, param or
+/// var, or the cell size) and no sum reads d_ij or n_ij. The test `d2 < sqrt_bound(R)` is then
+/// exactly `d_ij < R` (the emitted sqrt_bound, emit_scratch), so the terms summed do not change.
+bool tests_on_d2(const ast::Program& p, const Loop& loop) {
+  if (loop.kind != LoopKind::cells || loop.sums.empty()) return false;
+  for (const auto& s : loop.sums) {
+    const auto& in = p.pair_instances.at(s.instance);
+    const bool constant = in.within_kind == ast::WithinKind::cell ||
+                          (in.within_kind == ast::WithinKind::expr && in.within &&
+                           in.within->type.locality < Locality::per_particle);
+    if (!constant || instance_uses(p, in, "d_ij") || instance_uses(p, in, "n_ij")) return false;
+  }
+  return true;
+}
+
+bool any_tests_on_d2(const lower::LoopProgram& lp) {
+  for (const auto& st : lp.stages)
+    if (const auto* l = std::get_if<Loop>(&st); l && tests_on_d2(*lp.program, *l)) return true;
+  return false;
+}
+
 std::string zero_of(const Gen& g, const Type& t) {
   return t.shape == Shape::scalar ? "0.0" : g.ex.value_type(t) + "{}";
 }
@@ -115,6 +137,7 @@ class LoopWriter {
     Writer& w = g_.w;
     split_ = loop_.kind == LoopKind::all_pairs && !ring_;
     for (const auto& s : loop_.sums) split_ = split_ && !inst(s).including_self;
+    d2_ = tests_on_d2(g_.p, loop_);
     w.blank();
     w.line(header());
     w.open("{");
@@ -265,6 +288,13 @@ class LoopWriter {
         global.push_back(radius_[s.id]);
     }
     if (need_cell) w.line("const double cell_r = " + cell_extreme(g_, "min") + ";");
+    if (d2_) {
+      w.line("// d_ij < R exactly when d2 < sqrt_bound(R): the radii are tested without a root");
+      std::set<std::string> bounded;
+      for (const auto& entry : radius_)
+        if (bounded.insert(entry.second).second)
+          w.line(fmt::format("const double {0}_d2 = sqrt_bound({0});", entry.second));
+    }
     if (loop_.kind != LoopKind::cells) return;
     std::string reach = pair_dependent || global.empty() ? cell_extreme(g_, "max") : global[0];
     if (!pair_dependent)
@@ -333,7 +363,7 @@ class LoopWriter {
   /// pair list when this pass builds it).
   void candidates(const std::vector<const lower::PairSum*>& active) {
     Writer& w = g_.w;
-    bool need_n = false, need_d = loop_.kind == LoopKind::cells;
+    bool need_n = false, need_d = loop_.kind == LoopKind::cells && !d2_;
     for (const auto* s : active) {
       need_n = need_n || instance_uses(g_.p, inst(*s), "n_ij");
       need_d = need_d || need_n || instance_uses(g_.p, inst(*s), "d_ij");
@@ -441,7 +471,7 @@ class LoopWriter {
       if (split_) return "";  // the loop skips j == i
       cond = ring_ ? "!b.own || j != i" : "j != i";
     } else if (auto it = radius_.find(s.id); it != radius_.end()) {
-      cond = "d_ij > 0.0 && d_ij < " + it->second;
+      cond = d2_ ? "d2 > 0.0 && d2 < " + it->second + "_d2" : "d_ij > 0.0 && d_ij < " + it->second;
     } else {
       ExprContext c;
       c.where = Where::pair;
@@ -600,6 +630,7 @@ class LoopWriter {
   std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
   std::map<int, std::string> radius_;   ///< sum id -> the variable holding its radius
   bool split_ = false;  ///< all-pairs loop in two halves around j == i (no j != i test)
+  bool d2_ = false;     ///< the radii are tested on d2 (tests_on_d2)
   bool ring_ = false;   ///< writing the MPI ring pass of an all-pairs loop
   int scalar_ = -1;     ///< the ring: the scalar field sent with r (-1: none)
   std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
@@ -641,9 +672,26 @@ void write_reduce(Gen& g, const lower::Reduce& r) {
                        g.ex.emit(*r.call->args.at(0), c)));
 }
 
+/// `sqrt_bound(R)`, when some neighbour pass tests its radii on d2 (tests_on_d2).
+void emit_sqrt_bound(Gen& g) {
+  if (!any_tests_on_d2(g.lp)) return;
+  g.w.blank();
+  g.w.line("// The smallest d2 whose square root is not below R (0 when R <= 0, NaN when R is):");
+  g.w.line("// `d2 < sqrt_bound(R)` is exactly `std::sqrt(d2) < R` (std::sqrt is monotone).");
+  g.w.open("double sqrt_bound(double R) {");
+  g.w.line("if (!(R > 0.0)) return R == R ? 0.0 : R;");
+  g.w.line("const double inf = std::numeric_limits<double>::infinity();");
+  g.w.line("double t = R * R;  // within an ulp or two of the bound");
+  g.w.line("while (t < inf && std::sqrt(t) < R) t = std::nextafter(t, inf);");
+  g.w.line("while (t > 0.0 && std::sqrt(std::nextafter(t, 0.0)) >= R) t = std::nextafter(t, 0.0);");
+  g.w.line("return t;");
+  g.w.close();
+}
+
 }  // namespace
 
 void emit_scratch(Gen& g) {
+  emit_sqrt_bound(g);
   if (!verlet_reach(g).empty()) {
     g.w.blank();
     g.w.line("// ---- the Verlet pair list: kept across position updates while within its skin");

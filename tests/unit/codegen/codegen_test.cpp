@@ -235,6 +235,25 @@ TEST(Codegen, QuarterPowersAndEvenDistancePowersAvoidPow) {
   EXPECT_THAT(cpp, Not(HasSubstr("nrt::pow(")));
 }
 
+TEST(Codegen, ConstantRadiusIsTestedOnD2WhenNoSumReadsTheDistance) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("a");
+  f.b.eq("a", f.b.pair(f.b.at("m", Side::j)));  // within cell: a radius fixed for the pass
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("double sqrt_bound(double R) {"));
+  EXPECT_THAT(cpp, HasSubstr("const double cell_r_d2 = sqrt_bound(cell_r);"));
+  EXPECT_THAT(cpp, HasSubstr("if (d2 > 0.0 && d2 < cell_r_d2) {"));
+  EXPECT_THAT(cpp, Not(HasSubstr("const double d_ij = std::sqrt(d2);")));
+  Fixture dist;  // a sum that reads d_ij keeps the root and tests d_ij itself
+  dist.b.field("a");
+  dist.b.eq("a", dist.b.pair(dist.b.name("d_ij")));
+  const std::string with_d = dist.generate();
+  EXPECT_THAT(with_d, HasSubstr("const double d_ij = std::sqrt(d2);"));
+  EXPECT_THAT(with_d, HasSubstr("if (d_ij > 0.0 && d_ij < cell_r) {"));
+  EXPECT_THAT(with_d, Not(HasSubstr("sqrt_bound")));
+}
+
 TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranchInLanes) {
   Fixture f;
   f.b.field("m");
