@@ -208,22 +208,61 @@ std::string ExprEmitter::binary(const ast::Binary& b, const ExprContext& ctx) co
     // A small constant integer exponent is repeated multiplication (exact, fast).
     const Expr& x = *b.rhs;
     double v = 0;
-    bool known = false;
-    if (const auto* n = std::get_if<ast::NumberLit>(&x.node)) known = true, v = n->value;
-    int s = lower::symbol_of(p_, x);
-    if (!known && s >= 0 && p_.symbols[s].kind == SymbolKind::const_ && p_.symbols[s].value)
-      known = true, v = p_.symbols[s].value->scalar();
+    const bool known = known_number(x, v);
     if (known && v == std::floor(v) && std::fabs(v) <= 16)
       return fmt::format("nrt::ipow({}, {})", l, static_cast<int>(v));
     // A constant multiple of 1/4 (x^1.5, x^0.25): square roots, not a pow call.
     if (known && 4 * v == std::floor(4 * v) && std::fabs(v) <= 16 &&
-        b.lhs->type.shape == Shape::scalar)
-      return fmt::format("nrt::qpow({}, {})", l, static_cast<int>(4 * v));
+        b.lhs->type.shape == Shape::scalar) {
+      const int q = static_cast<int>(4 * v);
+      const bool lanes = ctx.lane_rsqrt && !ctx.cse && q < 0 && (-q) % 4 == 2;
+      return fmt::format("{}({}, {})", lanes ? "Q.qpow" : "nrt::qpow", l, q);
+    }
     return fmt::format("nrt::pow({}, {})", l, emit(x, ctx));
   }
+  if (b.op == BinaryOp::div) return divide(l, *b.rhs, ctx);
   static const char* const ops[] = {
       "+", "-", "*", "/", "^", "<", "<=", ">", ">=", "==", "!=", "&&", "||"};
   return fmt::format("({} {} {})", l, ops[static_cast<int>(b.op)], emit(*b.rhs, ctx));
+}
+
+/// True when `e` is a number literal or a named constant (its value in v).
+bool ExprEmitter::known_number(const Expr& e, double& v) const {
+  if (const auto* n = std::get_if<ast::NumberLit>(&e.node)) return v = n->value, true;
+  const int s = lower::symbol_of(p_, e);
+  if (s >= 0 && p_.symbols[s].kind == SymbolKind::const_ && p_.symbols[s].value)
+    return v = p_.symbols[s].value->scalar(), true;
+  return false;
+}
+
+/// 4 (k + ½) when the scalar `e` is `x^(k + ½)` (k = 0..15, a constant exponent) or `sqrt(x)`,
+/// with *base = x; else 0.
+int ExprEmitter::half_power(const Expr& e, const Expr** base) const {
+  if (e.type.shape != Shape::scalar) return 0;
+  if (const auto* b = std::get_if<ast::Binary>(&e.node); b && b->op == ast::BinaryOp::pow) {
+    double v = 0;
+    if (!known_number(*b->rhs, v) || !(v > 0 && v <= 16) || 4 * v != std::floor(4 * v) ||
+        static_cast<int>(4 * v) % 4 != 2 || b->lhs->type.shape != Shape::scalar)
+      return 0;
+    *base = b->lhs.get();
+    return static_cast<int>(4 * v);
+  }
+  if (const auto* c = std::get_if<Call>(&e.node);
+      c && c->kind == CallKind::builtin && builtin_name(*c) == "sqrt" && c->args.size() == 1 &&
+      c->args[0]->type.shape == Shape::scalar) {
+    *base = c->args[0].get();
+    return 2;
+  }
+  return 0;
+}
+
+/// `l / rhs`; with ExprContext::lane_rsqrt and rhs = x^(k + ½) or sqrt(x), `l * Q.qpow(x, q)`.
+std::string ExprEmitter::divide(const std::string& l, const Expr& rhs,
+                                const ExprContext& ctx) const {
+  const Expr* base = nullptr;
+  const int q = ctx.lane_rsqrt && !ctx.cse ? half_power(rhs, &base) : 0;
+  if (q > 0) return fmt::format("({} * Q.qpow({}, {}))", l, emit(*base, ctx), -q);
+  return fmt::format("({} / {})", l, emit(rhs, ctx));
 }
 
 namespace {
@@ -265,8 +304,9 @@ std::string ExprEmitter::vector_chain(const Expr& e, const ExprContext& ctx) con
   std::string scalar = emit(*factors[first].second, ctx);
   for (std::size_t k = first + 1; k < factors.size(); ++k)
     if (k != vec)
-      scalar = fmt::format("({} {} {})", scalar, factors[k].first == BinaryOp::mul ? "*" : "/",
-                           emit(*factors[k].second, ctx));
+      scalar = factors[k].first == BinaryOp::mul
+                   ? fmt::format("({} * {})", scalar, emit(*factors[k].second, ctx))
+                   : divide(scalar, *factors[k].second, ctx);
   return fmt::format("({} * {})", scalar, emit(*factors[vec].second, ctx));
 }
 

@@ -36,6 +36,10 @@ struct ExprContext {
   bool inline_reductions = false;  ///< reductions not hoisted by lowering are computed in place
   bool setup = false;              ///< in Case::init: params read through s.param
   Cse* cse = nullptr;              ///< common-subexpression bookkeeping (nullptr: none)
+  /// In the pair body of a lane-split all-pairs pass (nrt::for_each_other with a Q): x^-(k+½)
+  /// is `Q.qpow(x, q)`, and `a / x^(k+½)`, `a / sqrt(x)` are `a * Q.qpow(x, q)` (nrt/rsqrt.hpp:
+  /// no square root or division per pair; within 2 ulp, not bit-identical to the IEEE path).
+  bool lane_rsqrt = false;
 };
 
 class ExprEmitter {
@@ -91,6 +95,9 @@ class ExprEmitter {
   std::string pair_call(const ast::Call& c, const ExprContext& ctx) const;
   std::string reduction_call(const ast::Call& c, const ExprContext& ctx) const;
   std::string binary(const ast::Binary& b, const ExprContext& ctx) const;
+  bool known_number(const ast::Expr& e, double& v) const;
+  int half_power(const ast::Expr& e, const ast::Expr** base) const;
+  std::string divide(const std::string& l, const ast::Expr& rhs, const ExprContext& ctx) const;
   std::string vector_chain(const ast::Expr& e, const ExprContext& ctx) const;
   std::string vector_lit(const ast::Expr& e, const ast::VectorLit& v, const ExprContext& ctx) const;
   std::string args(const ast::Call& c, const ExprContext& ctx) const;

@@ -338,6 +338,7 @@ class LoopWriter {
       need_n = need_n || instance_uses(g_.p, inst(*s), "n_ij");
       need_d = need_d || need_n || instance_uses(g_.p, inst(*s), "d_ij");
     }
+    lane_q_ = split_ && uses_lane_rsqrt(active);
     if (ring_) {
       w.open("for (std::int64_t j = 0; j < b.count; ++j) {");
     } else {
@@ -409,7 +410,8 @@ class LoopWriter {
       // Every j != i, in blocks of lanes: a branch-free body that vectorises, with a summation
       // order that depends on i and n only (nrt/pairs.hpp).
       w.line("const V r_i = P.r[i];");
-      w.open("nrt::for_each_other(i, n, [&](const int j, const int l) {");
+      w.open(lane_q_ ? "nrt::for_each_other(i, n, [&](const int j, const int l, auto& Q) {"
+                     : "nrt::for_each_other(i, n, [&](const int j, const int l) {");
     } else {
       w.open("for (int j = 0; j < n; ++j) {");
     }
@@ -453,6 +455,22 @@ class LoopWriter {
     return cond;
   }
 
+  /// True when the lets or terms of `active` compute x^-(k+½) in lanes (Q.qpow): then the pair
+  /// callable takes the Q of nrt::for_each_other and adds through it.
+  bool uses_lane_rsqrt(const std::vector<const lower::PairSum*>& active) const {
+    ExprContext c;
+    c.where = Where::pair;
+    c.at_j = at_j_;
+    c.lane_rsqrt = true;
+    for (const auto* s : active) {
+      const auto& in = inst(*s);
+      std::string text = in.sum ? g_.ex.emit_as(*in.sum, s->type, c) : "";
+      for (const auto& l : in.lets) text += let_text(l);
+      if (text.find("Q.qpow(") != std::string::npos) return true;
+    }
+    return false;
+  }
+
   /// One sum's lets and accumulation, under `if (cond)` (or a plain block when cond is "").
   void sum_body(const lower::PairSum& s, const std::string& cond) {
     Writer& w = g_.w;
@@ -460,6 +478,7 @@ class LoopWriter {
     ExprContext c;
     c.where = Where::pair;
     c.at_j = at_j_;
+    c.lane_rsqrt = split_;
     g_.line_directive(in.sum ? in.sum->range : SourceRange{});
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
@@ -472,6 +491,7 @@ class LoopWriter {
   /// ring pass `s0.add(term)` (its compensated sum).
   std::string accumulate(const lower::PairSum& s, const std::string& term) const {
     if (ring_) return fmt::format("{}.add({})", g_.ex.sum_local(s.id), term);
+    if (split_ && lane_q_) return fmt::format("Q.add({}_l, {})", g_.ex.sum_local(s.id), term);
     if (split_) return fmt::format("nrt::lane_add({}_l, l, {})", g_.ex.sum_local(s.id), term);
     return fmt::format("{} += {}", g_.ex.sum_local(s.id), term);
   }
@@ -480,6 +500,7 @@ class LoopWriter {
     ExprContext c;
     c.where = Where::pair;
     c.at_j = at_j_;
+    c.lane_rsqrt = split_;
     const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
     return fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
                        g_.ex.emit_as(*l.value, sym.type, c));
@@ -511,6 +532,7 @@ class LoopWriter {
     ExprContext c;
     c.where = Where::pair;
     c.at_j = at_j_;
+    c.lane_rsqrt = split_;
     for (std::size_t m = k; m < end; ++m) {
       const auto& s = *(*active_)[m];
       const auto& in = inst(s);
@@ -599,9 +621,10 @@ class LoopWriter {
   bool verlet_;  ///< the list is the step's Verlet list (VL), prepared before the pass
   std::map<int, std::string> current_;  ///< buffered fields: where their new value at i is
   std::map<int, std::string> radius_;   ///< sum id -> the variable holding its radius
-  bool split_ = false;  ///< all-pairs loop in two halves around j == i (no j != i test)
-  bool ring_ = false;   ///< writing the MPI ring pass of an all-pairs loop
-  int scalar_ = -1;     ///< the ring: the scalar field sent with r (-1: none)
+  bool split_ = false;   ///< all-pairs loop in two halves around j == i (no j != i test)
+  bool lane_q_ = false;  ///< the split loop's pair body calls Q.qpow (nrt/rsqrt.hpp)
+  bool ring_ = false;    ///< writing the MPI ring pass of an all-pairs loop
+  int scalar_ = -1;      ///< the ring: the scalar field sent with r (-1: none)
   std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
   const std::map<int, std::string>* at_j_ = nullptr;
   const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums

@@ -38,5 +38,7 @@ target_compile_definitions(test_rt_e2e PRIVATE
   HAND_FREEFALL="$<TARGET_FILE:hand_freefall>" HAND_GHOSTS="$<TARGET_FILE:hand_ghosts>")
 add_dependencies(test_rt_e2e hand_case hand_case_par hand_freefall hand_ghosts)
 
-# The shared pair list and the all-pairs lanes (nrt/pair_list.hpp, nrt/pairs.hpp).
-naut_gtest(test_rt_pairs unit SOURCES pairs_test.cpp verlet_test.cpp DEPS nrt)
+# The shared pair list and the all-pairs lanes (nrt/pair_list.hpp, nrt/pairs.hpp, nrt/rsqrt.hpp).
+naut_gtest(test_rt_pairs unit SOURCES pairs_test.cpp verlet_test.cpp rsqrt_test.cpp DEPS nrt)
+# For this CPU, as generated code is: on AVX-512 the vrsqrt14pd path, elsewhere its fallback.
+set_source_files_properties(rsqrt_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native")

@@ -258,6 +258,45 @@ TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranchInLanes) {
   EXPECT_THAT(with_self, Not(HasSubstr("nrt::Lanes")));
 }
 
+/// In a lane-split all-pairs pass, x^-(k+1/2) and divisions by x^(k+1/2) or sqrt(x) are
+/// Q.qpow products (nrt/rsqrt.hpp) and the sums add through Q; other powers and neighbour
+/// passes keep the IEEE forms.
+TEST(Codegen, HalfPowersInLanesUseTheRsqrtRefinement) {
+  Fixture f;
+  f.b.field("m");
+  f.b.field("a", Shape::vector);
+  f.b.field("phi");
+  f.b.field("w");
+  f.b.field("c");
+  using ast::BinaryOp;
+  auto soft = [&] {
+    return B::add(B::bin(BinaryOp::pow, f.b.name("d_ij"), B::num(2)), B::num(0.01));
+  };
+  auto pw = [](ast::ExprPtr x, double v) { return B::bin(BinaryOp::pow, std::move(x), B::num(v)); };
+  auto mj = [&] { return f.b.at("m", Side::j); };
+  f.b.eq("a", f.b.pair(B::bin(BinaryOp::div, B::mul(mj(), f.b.name("r_ij")), pw(soft(), 1.5)),
+                       ast::WithinKind::all));
+  std::vector<ast::ExprPtr> args;
+  args.push_back(soft());
+  const Type pair_scalar = Type::scalar(Locality::pair);
+  f.b.eq("phi", f.b.pair(B::bin(BinaryOp::div, mj(), B::call("sqrt", std::move(args), pair_scalar)),
+                         ast::WithinKind::all));
+  f.b.eq("w", f.b.pair(B::add(pw(soft(), -2.5), pw(soft(), -0.75)), ast::WithinKind::all));
+  f.b.eq("c", f.b.pair(B::bin(BinaryOp::div, mj(), pw(soft(), 1.5))));  // within cell
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("nrt::for_each_other(i, n, [&](const int j, const int l, auto& Q) {"));
+  EXPECT_THAT(cpp, HasSubstr("((P.f_m[j] * Q.qpow((d2 + 0.01), -6)) * r_ij)"));
+  EXPECT_THAT(cpp, HasSubstr("(P.f_m[j] * Q.qpow((d2 + 0.01), -2))"));
+  EXPECT_THAT(cpp, HasSubstr("(Q.qpow((d2 + 0.01), -10) + nrt::qpow((d2 + 0.01), -3))"));
+  EXPECT_THAT(cpp, HasSubstr("Q.add(s0_l, "));
+  EXPECT_THAT(cpp, Not(HasSubstr("nrt::lane_add(")));
+  EXPECT_THAT(cpp, HasSubstr("s3 += (P.f_m[j] / nrt::qpow((d2 + 0.01), 6));"));  // cells: IEEE
+  const std::size_t serial = cpp.find("#else");  // the MPI ring pass keeps the IEEE forms
+  ASSERT_NE(serial, std::string::npos);
+  EXPECT_THAT(cpp.substr(0, serial), HasSubstr("(b.m[j] / nrt::sqrt((d2 + 0.01)))"));
+  EXPECT_THAT(cpp.substr(serial), Not(HasSubstr("nrt::sqrt(")));
+}
+
 /// A vector in a chain of scalar `*` and `/` is moved last: the divisions are scalar ones.
 TEST(Codegen, VectorChainsDivideScalarsFirst) {
   Fixture f;
