@@ -120,10 +120,15 @@ void emit_fields(Gen& g) {
     const auto& sym = g.p.symbols[s];
     if (sym.kind != SymbolKind::field) continue;
     const std::string member = g.ex.field_array(s).substr(2);
-    g.w.line(fmt::format("{} {};", array_type(g, sym.type), member));
-    visits.push_back(fmt::format("f({}, {}, nrt::FieldTraits{{{}, {}}});", cpp_string(sym.name),
+    const bool transient =
+        std::find(g.lp.transient.begin(), g.lp.transient.end(), s) != g.lp.transient.end();
+    g.w.line(
+        fmt::format("{} {};{}", array_type(g, sym.type), member,
+                    transient ? "  // transient: each step assigns it before reading it" : ""));
+    visits.push_back(fmt::format("f({}, {}, nrt::FieldTraits{{{}, {}{}}});", cpp_string(sym.name),
                                  member, sym.antisymmetric ? "true" : "false",
-                                 is_output_field(g, sym.name) ? "true" : "false"));
+                                 is_output_field(g, sym.name) ? "true" : "false",
+                                 transient ? ", true" : ""));
   }
   for (int s : g.lp.history) {
     if (!lower::is_particle_symbol(g.p, s)) continue;

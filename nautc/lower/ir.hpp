@@ -93,6 +93,9 @@ struct LoopProgram {
   const ast::Program* program = nullptr;
   std::vector<Stage> stages;
   std::vector<int> history;  ///< symbols (fields or vars) that need a history copy
+  /// Fields every step assigns at every particle before anything reads them: not part of the
+  /// state (lower/transient.hpp; the runtime's FieldTraits::transient).
+  std::vector<int> transient;
   std::map<const ast::Call*, SumRef> sums;
   std::map<const ast::Call*, int> reductions;
   std::map<const ast::Call*, int> rand_sites;  ///< every rand call site, numbered from 0

@@ -5,6 +5,7 @@
 #include <optional>
 #include <set>
 
+#include "lower/transient.hpp"
 #include "lower/walk.hpp"
 
 namespace naut {
@@ -553,6 +554,7 @@ lower::LoopProgram lower_program(const ast::Program& program, Diagnostics& diags
                                  const LowerOptions& opts) {
   lower::LoopProgram lp = Lowerer(program, diags, opts).run();
   lp.fused = opts.fusion;
+  lp.transient = lower::transient_fields(program, lp.history);
   return lp;
 }
 

@@ -19,6 +19,7 @@
 ///     the fields read at j whose ghost copies may be stale;
 ///   - `history` lists every symbol whose value before its last assignment is read
 ///     (`corrector(x, …)`, `verlet_v(…, a, …)`); every `rand` call site has a number;
+///   - `transient` lists the fields every step assigns before reading them (lower/transient.hpp);
 ///   - `LoopProgram::fused` records the option (codegen shares pair lists only when fused);
 ///   - constructs it cannot lower (a pair call inside a pair body, a pair call in a global
 ///     equation outside a reduction) are reported to `diags`.

@@ -7,7 +7,9 @@
 ///   - the grid is the domain's n[0] x ... cells plus one padding layer on every side; cell c has
 ///     linear index sum_a (k_a + 1) * stride_a (x fastest); real particles lie in interior cells,
 ///     ghosts only in padding cells; every cell holds a contiguous index range
-///     [cell_begin(c), cell_end(c)): real particles [0, n), ghosts [n, n + n_ghost);
+///     [cell_begin(c), cell_end(c)): real particles [0, n), ghosts [n, n + n_ghost); when no
+///     axis has ghosts (all cut-off) the padding cells are empty, consecutive cells' ranges
+///     meet, and the ranges are one array of cell starts (4 bytes per cell instead of 8);
 ///   - `sort` computes a stable counting-sort permutation by cell (identity if already sorted);
 ///   - `build_ghosts` creates, for every real particle in the first or last cell layer of a
 ///     periodic or symmetric axis, its image across that face, and for corners/edges every
@@ -47,9 +49,11 @@ class Neighbours {
   const Domain<D>& domain() const { return dom_; }
 
   /// Cells of r[0, n) and the stable permutation that sorts them: after it, perm()[k] is the old
-  /// index of the particle now at k. Returns false when the order is already sorted (perm empty).
+  /// index of the particle now at k. Returns false when the order is already sorted (perm() is
+  /// then null). The permutation lives in the cells' storage: it stays valid until
+  /// build_ghosts, which first sets the (sorted) cells again.
   bool sort(const Vec<D>* r, int n);
-  const std::vector<int>& perm() const { return perm_; }
+  const int* perm() const { return perm_pending_ ? cell_.data() : nullptr; }
 
   /// With r[0, n) sorted (after applying perm): records ghosts and their cells, fills cell ranges
   /// (kept as they are when no particle changed cell since the last build: `ghosts_changed()`).
@@ -69,8 +73,8 @@ class Neighbours {
   int cell_of(int i) const { return cell_[i]; }
   int stencil_size() const { return stencil_size_; }
   int stencil(int o) const { return stencil_[o]; }
-  int cell_begin(int c) const { return range_[2 * c]; }
-  int cell_end(int c) const { return range_[2 * c + 1]; }
+  int cell_begin(int c) const { return range_[c << pair_shift_]; }
+  int cell_end(int c) const { return range_[(c << pair_shift_) + 1]; }
   /// Calls f(j) for every real or ghost index j in the 3^D cells around real particle i
   /// (j == i included; the caller tests the distance).
   template <class F>
@@ -78,7 +82,7 @@ class Neighbours {
     const int c = cell_[i];
     for (int o = 0; o < stencil_size_; ++o) {
       const int cc = c + stencil_[o];
-      for (int j = range_[2 * cc], e = range_[2 * cc + 1]; j < e; ++j) f(j);
+      for (int j = cell_begin(cc), e = cell_end(cc); j < e; ++j) f(j);
     }
   }
 
@@ -90,6 +94,8 @@ class Neighbours {
  private:
   int interior_cell(const Vec<D>& x, unsigned& faces) const;
   void add_ghosts_of(int i);
+  void ghost_ranges(int n, int ng);
+  void sorted_cells();
 
   Domain<D> dom_{};
   int n_cells_[D] = {};
@@ -99,13 +105,16 @@ class Neighbours {
   int stencil_size_ = 0;
   int stencil_[27] = {};
   int n_ = 0;
+  bool perm_pending_ = false;  // cell_ holds sort()'s permutation, not the cells
+  int pair_shift_ = 1;         // 1: range_ holds (begin, end) per cell; 0: starts only (no ghosts)
   bool built_ = false, changed_ = true;
 
-  std::vector<int> cell_;              // cell of each real particle (sorted order after sort)
-  std::vector<int> perm_;              // sort permutation
-  std::vector<int> range_;             // 2 * cells_total: begin, end of every cell (the
-                                       // counting sort's scratch in sort())
-  std::vector<std::uint8_t> padding_;  // 1 for the cells of the padding layer
+  std::vector<int> cell_;                      // cell of each real particle (sorted order after
+                                               // build_ghosts; the sort permutation in between)
+  std::vector<int> range_;                     // begin, end of every cell (2 * cells_total), or the
+                                               // starts (cells_total + 1) when there are no ghosts;
+                                               // the counting sort's scratch in sort()
+  std::vector<std::uint8_t> padding_;          // 1 for the cells of the padding layer (ghosts only)
   std::vector<std::uint8_t> face_, face_tmp_;  // per particle: 2 bits per axis, low / high layer
                                                // (empty when every axis is cut-off)
   unsigned face_mask_ = 0;                     // the bits of non-cutoff axes

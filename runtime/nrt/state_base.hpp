@@ -25,6 +25,10 @@ enum class Status : std::uint8_t { ok, failed };
 struct FieldTraits {
   bool antisymmetric = false;  ///< changes sign in a mirror ghost
   bool output = true;          ///< written to output files (needed for restart when true)
+  /// Every step assigns it at every particle before reading it (nautc proves it): not state.
+  /// Backups skip it, so after a failure it holds no known value and the last good state is
+  /// written without it; a restart does not need it (missing from the file: zeros).
+  bool transient = false;
 };
 
 /// Globals::visit's callback gets the kind of each global.
@@ -101,6 +105,7 @@ class StateBase {
   std::int64_t removed = 0;         ///< particles removed through cutoff boundaries so far
   std::string source_dir = ".";     ///< base directory of relative particle-set files
   bool stale = true;                ///< the cell list must be rebuilt before the next pair pass
+  bool transient_unknown = false;   ///< a backup was restored: outputs leave transient arrays out
   int dim = 0;
 
   /// Where the runtime's own time goes (filled when `profiling`, i.e. NRT_PROFILE is set; printed

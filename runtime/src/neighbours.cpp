@@ -27,14 +27,18 @@ void Neighbours<D>::setup(const Domain<D>& dom) {
     }
     stencil_[o] = off;
   }
-  range_.assign(2 * static_cast<std::size_t>(cells_total_), 0);
-  padding_.assign(static_cast<std::size_t>(cells_total_), 0);
   face_mask_ = 0;
   for (int a = 0; a < D; ++a)
     if (dom.boundary[a] != Boundary::cutoff) face_mask_ |= 3u << (2 * a);
+  // Without ghosts every padding cell is empty: cell c ends where cell c + 1 begins.
+  pair_shift_ = face_mask_ != 0 ? 1 : 0;
+  const auto cells = static_cast<std::size_t>(cells_total_);
+  std::vector<int>(pair_shift_ != 0 ? 2 * cells : cells + 1, 0).swap(range_);
+  std::vector<std::uint8_t>(pair_shift_ != 0 ? cells : 0, 0).swap(padding_);
   built_ = false;
+  perm_pending_ = false;
   cell_.clear();
-  for (int c = 0; c < cells_total_; ++c) {
+  for (int c = 0; c < static_cast<int>(padding_.size()); ++c) {
     int rest = c;
     for (int a = D - 1; a >= 0; --a) {
       const int k = rest / stride_[a] - 1;
@@ -67,6 +71,7 @@ __attribute__((always_inline)) inline int Neighbours<D>::interior_cell(const Vec
 
 template <int D>
 bool Neighbours<D>::sort(const Vec<D>* r, int n) {
+  if (perm_pending_) sorted_cells();
   // The previous build's cells (in the current array order) tell whether anything changed; the
   // new ones overwrite them in place.
   bool changed = !built_ || n != n_;
@@ -87,27 +92,37 @@ bool Neighbours<D>::sort(const Vec<D>* r, int n) {
     prev = c;
   }
   changed_ = changed;
-  if (sorted) {
-    perm_.clear();
-    return false;
-  }
+  if (sorted) return false;
   // Unsorted means some cell changed, so the cell ranges are rebuilt (build_ghosts): their
-  // storage is the counting sort's scratch here.
-  int* cnt = range_.data();  // cells_total + 1 <= 2 cells_total entries
+  // storage is the counting sort's scratch here, and it keeps the cells' ends until then.
+  int* cnt = range_.data();  // cells_total + 1 entries (both layouts)
   std::fill(cnt, cnt + cells_total_ + 1, 0);
   for (int i = 0; i < n; ++i) ++cnt[cell_[i] + 1];
   for (int c = 0; c < cells_total_; ++c) cnt[c + 1] += cnt[c];
-  perm_.resize(n);
-  for (int i = 0; i < n; ++i) perm_[cnt[cell_[i]]++] = i;
-  // Sorted cells are the cells in order, each repeated by its count (cnt[c] is now its end).
-  for (int c = 0, k = 0; c < cells_total_; ++c)
-    for (; k < cnt[c]; ++k) cell_[k] = c;
+  // The permutation overwrites the cells: each cell is computed again from r (the same
+  // function of the same position, so the same cell).
+  int* perm = cell_.data();
+  for (int i = 0; i < n; ++i) {
+    unsigned faces;
+    perm[cnt[interior_cell(r[i], faces)]++] = i;
+  }
+  perm_pending_ = true;
   if (faces_used) {
     face_tmp_.resize(n);
-    for (int k = 0; k < n; ++k) face_tmp_[k] = face_[perm_[k]];
+    for (int k = 0; k < n; ++k) face_tmp_[k] = face_[perm[k]];
     face_.swap(face_tmp_);
   }
   return true;
+}
+
+/// After a sort that permuted: the sorted cells are the cells in order, each repeated by its
+/// count (cnt[c], kept in range_, is now the end of cell c).
+template <int D>
+void Neighbours<D>::sorted_cells() {
+  const int* cnt = range_.data();
+  for (int c = 0, k = 0; c < cells_total_; ++c)
+    for (; k < cnt[c]; ++k) cell_[k] = c;
+  perm_pending_ = false;
 }
 
 template <int D>
@@ -144,6 +159,7 @@ void Neighbours<D>::add_ghosts_of(int i) {
 
 template <int D>
 int Neighbours<D>::build_ghosts(const Vec<D>*, int n) {
+  if (perm_pending_) sorted_cells();
   n_ = n;
   if (built_ && !changed_) return n_ghost();  // same cells: same ghosts and cell ranges
   built_ = true;
@@ -166,9 +182,21 @@ int Neighbours<D>::build_ghosts(const Vec<D>*, int n) {
     }
     ghost_cell_[g] = c;
   }
-  // Cell ranges: reals occupy interior cells, ghosts padding cells (two running offsets). The
-  // counts are taken in the end slots, then turned into ranges in place.
+  ghost_ranges(n, ng);
+  return ng;
+}
+
+/// The cell ranges: reals occupy interior cells, ghosts padding cells (two running offsets).
+template <int D>
+void Neighbours<D>::ghost_ranges(int n, int ng) {
   int* rg = range_.data();
+  if (pair_shift_ == 0) {  // no ghosts: the starts of the cells, counted in the next slot
+    std::fill(rg, rg + cells_total_ + 1, 0);
+    for (int i = 0; i < n; ++i) ++rg[cell_[i] + 1];
+    for (int c = 0; c < cells_total_; ++c) rg[c + 1] += rg[c];
+    return;
+  }
+  // The counts are taken in the end slots, then turned into ranges in place.
   for (int c = 0; c < cells_total_; ++c) rg[2 * c + 1] = 0;
   for (int i = 0; i < n; ++i) ++rg[2 * cell_[i] + 1];
   for (int g = 0; g < ng; ++g) ++rg[2 * ghost_cell_[g] + 1];
@@ -197,7 +225,6 @@ int Neighbours<D>::build_ghosts(const Vec<D>*, int n) {
   }
   ghosts_.swap(ghost_tmp_);
   ghost_op_.swap(ghost_op_tmp_);
-  return ng;
 }
 
 template <int D>

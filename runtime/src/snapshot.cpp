@@ -27,7 +27,7 @@ void fill_view(StateBase& s, io::SnapshotView& v) {
   v.fields.clear();
   for (std::size_t k = 3; k < s.arrays.size(); ++k) {
     const ArrayRef& a = s.arrays[k];
-    if (!a.traits.output) continue;
+    if (!a.traits.output || (a.traits.transient && s.transient_unknown)) continue;
     v.fields.push_back(io::ArrayView{a.name, vtk_components(a.kind), a.doubles,
                                      static_cast<const double*>(data_of(a))});
   }
@@ -73,6 +73,10 @@ std::string restore_state(StateBase& s, const io::Snapshot& snap) {
   for (std::size_t k = 3; k < s.arrays.size(); ++k) {
     const ArrayRef& a = s.arrays[k];
     const io::Array* src = snap.find_field(a.name);
+    if (!src && a.traits.transient) {  // not state: the first step assigns it before reading it
+      if (snap.n > 0) std::memset(data_of(a), 0, snap.n * a.elem_size);
+      continue;
+    }
     if (!src)
       return fmt::format("the file has no field '{}'{}", a.name,
                          a.traits.output ? ""
@@ -91,12 +95,24 @@ std::string restore_state(StateBase& s, const io::Snapshot& snap) {
   return {};
 }
 
+std::string transient_names(const StateBase& s) {
+  std::string names;
+  for (const ArrayRef& a : s.arrays)
+    if (a.traits.transient && a.traits.output)
+      names += (names.empty() ? "" : ", ") + std::string(a.name);
+  return names;
+}
+
 void Backup::save(const StateBase& s) {
   arrays_.resize(s.arrays.size());
   bytes_ = 0;
   for (std::size_t k = 0; k < s.arrays.size(); ++k) {
     const ArrayRef& a = s.arrays[k];
     std::vector<unsigned char>& b = arrays_[k];
+    if (a.traits.transient) {  // not state: load() leaves it as it is
+      std::vector<unsigned char>().swap(b);
+      continue;
+    }
     b.resize(static_cast<std::size_t>(s.n) * a.elem_size);
     if (!b.empty()) std::memcpy(b.data(), data_of(a), b.size());
     bytes_ += b.size();
@@ -125,6 +141,7 @@ void Backup::load(StateBase& s) const {
   s.next_id = next_id_;
   s.removed = removed_;
   s.stale = true;
+  s.transient_unknown = true;
 }
 
 }  // namespace nrt

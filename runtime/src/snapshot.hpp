@@ -11,14 +11,21 @@
 
 namespace nrt {
 
-/// r, id, gid, the fields with traits.output and every global of the current state.
+/// r, id, gid, the fields with traits.output and every global of the current state; after a
+/// backup was restored (s.transient_unknown) without the transient fields.
 void fill_view(StateBase& s, io::SnapshotView& v);
 
 /// --restart: globals (vars, and params not given by --set), r, id, gid and every field, time and
-/// step. Returns an error message or "".
+/// step (a transient field the file lacks is set to 0). Returns an error message or "".
 std::string restore_state(StateBase& s, const io::Snapshot& snap);
 
-/// A copy of the whole state in memory (arrays' real entries, globals, time, step, counters).
+/// The names of the transient output fields, "F, M" ("" when there are none).
+std::string transient_names(const StateBase& s);
+
+/// A copy of the whole state in memory (arrays' real entries, globals, time, step, counters),
+/// without the transient arrays (traits.transient: every step assigns them before reading them).
+/// load() leaves those arrays' values as they are (sized to the restored count) and sets
+/// s.transient_unknown.
 class Backup {
  public:
   void save(const StateBase& s);

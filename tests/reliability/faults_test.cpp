@@ -82,6 +82,53 @@ TEST_F(Faults, OverflowStopsWithExit2NamingEquationFieldAndParticle) {
   EXPECT_EQ(last.find_field("g")->data[0], 1e300);
 }
 
+/// Every field of `part` is in `whole` with the same bits; r, id, time and step equal too.
+void expect_contained(const nrt::io::Snapshot& part, const nrt::io::Snapshot& whole) {
+  EXPECT_EQ(part.step, whole.step);
+  EXPECT_EQ(part.time, whole.time);
+  EXPECT_TRUE(part.r == whole.r) << "positions differ";
+  EXPECT_EQ(part.id, whole.id);
+  for (const auto& f : part.fields) {
+    const nrt::io::Array* g = whole.find_field(f.name);
+    ASSERT_NE(g, nullptr) << f.name;
+    ASSERT_EQ(f.data.size(), g->data.size()) << f.name;
+    EXPECT_EQ(0, std::memcmp(f.data.data(), g->data.data(), f.data.size() * sizeof(double)))
+        << f.name << " differs";
+  }
+}
+
+TEST_F(Faults, TheLastGoodStateLeavesOutTransientFieldsAndRestartsExactly) {
+  // long.ntl's `n = near()` is assigned by every step before anything reads it (transient):
+  // the backup does not hold it, so the file written at the failure leaves it out; every true
+  // state field is the state before the failing step, bit for bit.
+  const Result r = run(dir_, exe_, {"--quiet", "--out", "o", "--set", "blowup=1e100"});
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("(without n, not state"));
+  ASSERT_EQ(
+      run(dir_, exe_, {"--quiet", "--out", "w", "--set", "blowup=1e100", "--max-steps", "3"}).code,
+      0);
+  const auto fault = newest(dir_ / "o"), whole = newest(dir_ / "w");
+  ASSERT_EQ(fault.step, 3);
+  EXPECT_EQ(fault.find_field("n"), nullptr);
+  ASSERT_NE(whole.find_field("n"), nullptr);
+  EXPECT_EQ(fault.fields.size() + 1, whole.fields.size());
+  expect_contained(fault, whole);
+  // Restarting from the file without n equals restarting from the complete one, n included.
+  const std::string from_fault = vtk_outputs(dir_ / "o").back().string();
+  const std::string from_whole = vtk_outputs(dir_ / "w").back().string();
+  for (const auto& [out, from] : {std::pair{"ra", from_fault}, std::pair{"rb", from_whole}})
+    ASSERT_EQ(
+        run(dir_, exe_,
+            {"--quiet", "--out", out, "--restart", from, "--set", "blowup=1", "--max-steps", "12"})
+            .code,
+        0);
+  const auto a = newest(dir_ / "ra"), b = newest(dir_ / "rb");
+  EXPECT_EQ(a.step, 15);
+  ASSERT_NE(a.find_field("n"), nullptr);
+  EXPECT_EQ(a.fields.size(), b.fields.size());
+  expect_contained(a, b);
+}
+
 TEST_F(Faults, DtDrivenToZeroStopsWithExit2AndTheLastGoodState) {
   // dt: 0.001 (step 0), 0.0006 (step 1), then -0.0002 from the `shrinking` equation in step 2.
   const Result r = run(dir_, exe_, {"--quiet", "--out", "o", "--set", "shrink=0.0004"});

@@ -170,6 +170,7 @@ TEST(Neighbours, BruteForce2D) {
   check_against_brute<2>({Boundary::symmetric, Boundary::cutoff}, 5, 300, 0.23);
   check_against_brute<2>({Boundary::periodic, Boundary::periodic}, 6, 300, 0.17);
   check_against_brute<2>({Boundary::symmetric, Boundary::symmetric}, 7, 300, 0.23);
+  check_against_brute<2>({Boundary::cutoff, Boundary::cutoff}, 11, 300, 0.23);  // starts only
 }
 
 TEST(Neighbours, BruteForce3D) {
@@ -178,6 +179,8 @@ TEST(Neighbours, BruteForce3D) {
                          0.23);
   check_against_brute<3>({Boundary::periodic, Boundary::periodic, Boundary::periodic}, 10, 500,
                          0.2);
+  // No ghosts: the cell ranges are one array of starts.
+  check_against_brute<3>({Boundary::cutoff, Boundary::cutoff, Boundary::cutoff}, 12, 600, 0.23);
 }
 
 TEST(Neighbours, MirroredGhostFlipsNormalComponent) {
@@ -312,7 +315,7 @@ TEST(State, SortIsStableAndIdentityWhenSorted) {
   EXPECT_FALSE(s.stale);
   s.stale = true;
   s.neighbours();
-  EXPECT_TRUE(s.grid().perm().empty());  // already sorted: no permutation
+  EXPECT_EQ(s.grid().perm(), nullptr);  // already sorted: no permutation
 }
 
 TEST(State, PermuteInPlaceMovesEveryArrayLikeAGather) {

@@ -352,5 +352,42 @@ TEST(Lower, LabelsAreNamesOrLines) {
   EXPECT_EQ(loop_at(l->lp, 0).body[1].label, "line 11");
 }
 
+/// The names of LoopProgram::transient, for readable expectations.
+std::string transient_of(const lower::LoopProgram& lp) {
+  std::string s;
+  for (int f : lp.transient) s += (s.empty() ? "" : " ") + lp.program->symbols[f].name;
+  return s;
+}
+
+TEST(Lower, TransientFieldsAreAssignedEverywhereBeforeAnyRead) {
+  B b;
+  for (const char* f : {"m", "F", "M", "v", "c", "k", "a", "w", "q"}) b.field(f);
+  b.eq("F", b.pair(b.at("m", Side::j)));        // first access: a full write
+  b.eq("M", b.pair(b.at("F", Side::j)));        // reads F after F was written
+  b.eq("v", B::add(b.name("v"), b.name("F")));  // reads itself: state
+  b.eq("c", B::num(1), b.name("k"));            // only where k holds: state
+  b.eq("a", b.name("F"));                       // written first, but ...
+  std::vector<ast::ExprPtr> args;
+  args.push_back(b.name("v"));
+  args.push_back(b.name("a"));
+  args.push_back(b.name("dt"));
+  b.eq("v", B::call("verlet_v", std::move(args), b.name("v")->type));  // ... its old value is read
+  b.eq("q", b.name("w"));  // w read before it is written: state
+  b.eq("w", B::num(2));
+  auto l = lower_it(b);
+  EXPECT_FALSE(l->diags.has_errors());
+  EXPECT_EQ(transient_of(l->lp), "F M q");
+}
+
+TEST(Lower, AFieldReadAtJBeforeItsAssignmentIsState) {
+  B b;
+  b.field("m");
+  b.field("F");
+  b.eq("m", b.pair(b.at("F", Side::j)));  // F's old value at the neighbours
+  b.eq("F", B::num(1));
+  auto l = lower_it(b);
+  EXPECT_EQ(transient_of(l->lp), "m");
+}
+
 }  // namespace
 }  // namespace naut
