@@ -9,3 +9,4 @@ target_compile_definitions(test_golden_diag PRIVATE NAUT_SOURCE_DIR="${PROJECT_S
 naut_warnings(test_golden_diag)
 gtest_discover_tests(test_golden_diag DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS golden)
+add_dependencies(naut_sanitized test_golden_diag)  # the sanitizer pass runs it (tests/CMakeLists.txt)
