@@ -49,7 +49,7 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
 /// True when a cells loop can test its radii on d2 = |r_ij|^2 instead of d_ij (no square root
 /// per candidate): every radius is the same at every pair of the loop (a constant, param or
 /// var, or the cell size) and no sum reads d_ij or n_ij. The test `d2 < sqrt_bound(R)` is then
-/// exactly `d_ij < R` (the emitted sqrt_bound, emit_scratch), so the terms summed do not change.
+/// exactly `d_ij < R` (nrt::sqrt_bound, nrt/rsqrt.hpp), so the terms summed do not change.
 bool tests_on_d2(const ast::Program& p, const Loop& loop) {
   if (loop.kind != LoopKind::cells || loop.sums.empty()) return false;
   for (const auto& s : loop.sums) {
@@ -60,12 +60,6 @@ bool tests_on_d2(const ast::Program& p, const Loop& loop) {
     if (!constant || instance_uses(p, in, "d_ij") || instance_uses(p, in, "n_ij")) return false;
   }
   return true;
-}
-
-bool any_tests_on_d2(const lower::LoopProgram& lp) {
-  for (const auto& st : lp.stages)
-    if (const auto* l = std::get_if<Loop>(&st); l && tests_on_d2(*lp.program, *l)) return true;
-  return false;
 }
 
 std::string zero_of(const Gen& g, const Type& t) {
@@ -293,7 +287,7 @@ class LoopWriter {
       std::set<std::string> bounded;
       for (const auto& entry : radius_)
         if (bounded.insert(entry.second).second)
-          w.line(fmt::format("const double {0}_d2 = sqrt_bound({0});", entry.second));
+          w.line(fmt::format("const double {0}_d2 = nrt::sqrt_bound({0});", entry.second));
     }
     if (loop_.kind != LoopKind::cells) return;
     std::string reach = pair_dependent || global.empty() ? cell_extreme(g_, "max") : global[0];
@@ -695,26 +689,9 @@ void write_reduce(Gen& g, const lower::Reduce& r) {
                        g.ex.emit(*r.call->args.at(0), c)));
 }
 
-/// `sqrt_bound(R)`, when some neighbour pass tests its radii on d2 (tests_on_d2).
-void emit_sqrt_bound(Gen& g) {
-  if (!any_tests_on_d2(g.lp)) return;
-  g.w.blank();
-  g.w.line("// The smallest d2 whose square root is not below R (0 when R <= 0, NaN when R is):");
-  g.w.line("// `d2 < sqrt_bound(R)` is exactly `std::sqrt(d2) < R` (std::sqrt is monotone).");
-  g.w.open("double sqrt_bound(double R) {");
-  g.w.line("if (!(R > 0.0)) return R == R ? 0.0 : R;");
-  g.w.line("const double inf = std::numeric_limits<double>::infinity();");
-  g.w.line("double t = R * R;  // within an ulp or two of the bound");
-  g.w.line("while (t < inf && std::sqrt(t) < R) t = std::nextafter(t, inf);");
-  g.w.line("while (t > 0.0 && std::sqrt(std::nextafter(t, 0.0)) >= R) t = std::nextafter(t, 0.0);");
-  g.w.line("return t;");
-  g.w.close();
-}
-
 }  // namespace
 
 void emit_scratch(Gen& g) {
-  emit_sqrt_bound(g);
   if (!verlet_reach(g).empty()) {
     g.w.blank();
     g.w.line("// ---- the Verlet pair list: kept across position updates while within its skin");

@@ -18,6 +18,7 @@
 /// Needs: nothing but <cmath>. Guarantees: the same value for the same (x, y0, q), whatever
 /// the lane (the vector and the scalar code of the compiler round alike: no -ffast-math).
 #include <cmath>
+#include <limits>
 
 #if defined(__AVX512F__)
 #include <immintrin.h>
@@ -46,6 +47,18 @@ __attribute__((always_inline)) inline double rsqrt_pow(double x, double y0, int 
   double r = y0;
   for (int k = 0; k < (-q - 2) / 4; ++k) r *= y2;
   return r * p;
+}
+
+/// The smallest d2 whose square root is not below R (0 when R <= 0, NaN when R is NaN), so that
+/// `d2 < sqrt_bound(R)` is exactly `std::sqrt(d2) < R` (std::sqrt is correctly rounded, hence
+/// monotone): generated neighbour passes test a constant radius on d2 without a root per pair.
+inline double sqrt_bound(double R) {
+  if (!(R > 0.0)) return R == R ? 0.0 : R;
+  const double inf = std::numeric_limits<double>::infinity();
+  double t = R * R;  // within an ulp or two of the bound
+  while (t < inf && std::sqrt(t) < R) t = std::nextafter(t, inf);
+  while (t > 0.0 && std::sqrt(std::nextafter(t, 0.0)) >= R) t = std::nextafter(t, 0.0);
+  return t;
 }
 
 }  // namespace nrt

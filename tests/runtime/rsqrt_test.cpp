@@ -137,4 +137,24 @@ TEST(Rsqrt, OtherExponentsAndLaterCallsUseQpow) {
     EXPECT_EQ(got[j], nrt::qpow(x[j], -4) + nrt::qpow(x[j], -6)) << j;
 }
 
+// `d2 < sqrt_bound(R)` selects exactly the pairs `std::sqrt(d2) < R` does (codegen's tests_on_d2):
+// every d2 within 4 ulps of the bound, for random and special radii.
+TEST(SqrtBound, SelectsExactlyThePairsASquareRootWould) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> exponent(-300.0, 300.0);
+  std::vector<double> radii = {1.0, 2.5, 2.519, 0.1, 3.0, 1e-300, 1e300, 0.0, -1.0};
+  for (int k = 0; k < 20000; ++k) radii.push_back(std::pow(2.0, exponent(rng)));
+  long checked = 0;
+  for (const double R : radii) {
+    const double b = nrt::sqrt_bound(R);
+    double d2 = R * R;
+    for (int k = 0; k < 4; ++k) d2 = std::nextafter(d2, 0.0);
+    for (int k = 0; k < 9; ++k, d2 = std::nextafter(d2, HUGE_VAL), ++checked)
+      ASSERT_EQ(d2 < b, std::sqrt(d2) < R) << "R " << R << " d2 " << d2;
+    ASSERT_EQ(0.0 < b, std::sqrt(0.0) < R) << R;
+  }
+  EXPECT_GT(checked, 180000);
+  EXPECT_TRUE(std::isnan(nrt::sqrt_bound(std::nan(""))));
+}
+
 }  // namespace

@@ -241,8 +241,7 @@ TEST(Codegen, ConstantRadiusIsTestedOnD2WhenNoSumReadsTheDistance) {
   f.b.field("a");
   f.b.eq("a", f.b.pair(f.b.at("m", Side::j)));  // within cell: a radius fixed for the pass
   const std::string cpp = f.generate();
-  EXPECT_THAT(cpp, HasSubstr("double sqrt_bound(double R) {"));
-  EXPECT_THAT(cpp, HasSubstr("const double cell_r_d2 = sqrt_bound(cell_r);"));
+  EXPECT_THAT(cpp, HasSubstr("const double cell_r_d2 = nrt::sqrt_bound(cell_r);"));
   EXPECT_THAT(cpp, HasSubstr("if (d2 > 0.0 && d2 < cell_r_d2) {"));
   EXPECT_THAT(cpp, Not(HasSubstr("const double d_ij = std::sqrt(d2);")));
   Fixture dist;  // a sum that reads d_ij keeps the root and tests d_ij itself
