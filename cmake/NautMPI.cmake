@@ -47,6 +47,8 @@ function(naut_mpi_library)
   set(mpi_lib_dir ${CMAKE_BINARY_DIR}/lib/mpi)
   file(GLOB nrt_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/runtime/src/*.cpp)
   add_library(nrt_par STATIC ${nrt_sources})
+  # Parallel HDF5 is linked anyway: io_hdf5.cpp is compiled in, not loaded (src/h5_module.hpp).
+  target_compile_definitions(nrt_par PRIVATE NRT_HDF5_LINKED)
   target_include_directories(nrt_par PUBLIC ${CMAKE_SOURCE_DIR}/runtime)
   target_include_directories(nrt_par SYSTEM PUBLIC ${HDF5_C_INCLUDE_DIRS} ${MPI_CXX_INCLUDE_DIRS})
   target_link_libraries(nrt_par PUBLIC fmt::fmt Eigen3::Eigen ${HDF5_C_LIBRARIES}

@@ -38,4 +38,5 @@ add_custom_target(nautc_pch ALL DEPENDS ${naut_pch_stamp})
 
 install(TARGETS nautc RUNTIME DESTINATION bin)
 install(TARGETS nrt ARCHIVE DESTINATION lib)
+install(TARGETS nrt_hdf5 LIBRARY DESTINATION lib)
 install(CODE "execute_process(COMMAND \"\${CMAKE_INSTALL_PREFIX}/bin/nautc\" prepare)")

@@ -140,8 +140,8 @@ int compile_in(const std::string& dir, const std::string& source,
   if (opts.mpi)
     cmd.insert(cmd.end(), {"-L/usr/lib/x86_64-linux-gnu/hdf5/openmpi", "-lhdf5",
                            "-L/usr/lib/x86_64-linux-gnu/openmpi/lib", "-lmpi", "-lm"});
-  else
-    cmd.insert(cmd.end(), {"-L/usr/lib/x86_64-linux-gnu/hdf5/serial", "-lhdf5", "-lm"});
+  else  // libnrt loads lib/libnrt_hdf5.so on first HDF5 use (runtime/src/h5_module.hpp)
+    cmd.insert(cmd.end(), {"-Wl,-rpath," + parent_dir(layout.libnrt), "-lm"});
   if (opts.verbose) err << "nautc: cache miss: compiling: " << join(cmd) << "\n";
   const auto start = std::chrono::steady_clock::now();
   RunResult rr = run_program(cmd, log_tmp);

@@ -44,16 +44,6 @@ double seconds_since(Clock::time_point t0) {
 
 constexpr int exit_ok = 0, exit_user = 1, exit_numeric = 2, exit_signal = 130;
 
-/// How the failure message says that the last good state was written without the transient
-/// fields (a restored backup holds none: they are not state).
-std::string without_transient(const StateBase& s) {
-  const std::string names = s.transient_unknown ? transient_names(s) : std::string();
-  if (names.empty()) return names;
-  const bool one = names.find(',') == std::string::npos;
-  return " (without " + names + ", not state: every step assigns " + (one ? "it" : "them") +
-         " before reading " + (one ? "it" : "them") + ")";
-}
-
 /// The driver's own run state (besides StateBase): output schedule and counters.
 struct Schedule {
   double next_out = 0.0;

@@ -27,6 +27,7 @@
 #include <fmt/format.h>
 
 #include "h5_handle.hpp"
+#include "h5_module.hpp"
 #include "io_detail.hpp"
 
 namespace nrt::io {
@@ -301,11 +302,11 @@ std::optional<Error> write_xdmf(const std::string& h5_path,
   return write_file_atomic(xdmf_path_of(h5_path), xml);
 }
 
-}  // namespace
-
-std::optional<Error> H5Series::open(const std::string& h5_path, bool keep_existing) {
+/// H5Series::open (io_hdf5_load.cpp): creates or keeps the file and writes the .xdmf of the
+/// groups already there.
+std::optional<Error> open_series(const std::string& h5_path, bool keep_existing,
+                                 std::map<std::int64_t, std::string>& grids) {
   Quiet quiet;
-  path_.clear();
   if (keep_existing && ::access(h5_path.c_str(), F_OK) == 0) {
     if (!open_file(h5_path, H5F_ACC_RDWR))
       return Error{
@@ -323,24 +324,23 @@ std::optional<Error> H5Series::open(const std::string& h5_path, bool keep_existi
     }
     detail::sync_parent_directory(h5_path);
   }
-  grids_.clear();
+  grids.clear();
   if (H5 file = open_file(h5_path, H5F_ACC_RDONLY)) {
     for (const auto& [index, name] : step_groups(file.get()))
-      grids_[index] = grid_xml(file.get(), base_name(h5_path), name);
+      grids[index] = grid_xml(file.get(), base_name(h5_path), name);
   }
-  if (auto e = write_xdmf(h5_path, grids_)) return e;
-  path_ = h5_path;
-  return std::nullopt;
+  return write_xdmf(h5_path, grids);
 }
 
-std::optional<Error> H5Series::append(const SnapshotView& s) {
-  if (path_.empty()) return Error{"cannot append to an HDF5 series that is not open"};
-  if (auto e = detail::check_snapshot(s, path_)) return e;
+/// H5Series::append: one output group, then the .xdmf rewritten.
+std::optional<Error> append_series(const std::string& path, const SnapshotView& s,
+                                   std::map<std::int64_t, std::string>& grids) {
+  if (auto e = detail::check_snapshot(s, path)) return e;
   Quiet quiet;
-  H5 file = open_file(path_, H5F_ACC_RDWR);
-  if (!file) return Error{fmt::format("cannot write '{}': not a writable HDF5 file", path_)};
+  H5 file = open_file(path, H5F_ACC_RDWR);
+  if (!file) return Error{fmt::format("cannot write '{}': not a writable HDF5 file", path)};
   const std::string name = step_name(s.output_index);
-  for (auto it = grids_.lower_bound(s.output_index); it != grids_.end(); it = grids_.erase(it))
+  for (auto it = grids.lower_bound(s.output_index); it != grids.end(); it = grids.erase(it))
     H5Ldelete(file.get(), step_name(it->first).c_str(), H5P_DEFAULT);
   if (H5Lexists(file.get(), name.c_str(), H5P_DEFAULT) > 0)
     H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT);
@@ -352,22 +352,19 @@ std::optional<Error> H5Series::append(const SnapshotView& s) {
              H5Gclose);
     ok = group && write_step_arrays(group.get(), s) && write_step_attributes(group.get(), s);
     group.reset();
-    if (ok) grid = grid_xml(file.get(), base_name(path_), name);
+    if (ok) grid = grid_xml(file.get(), base_name(path), name);
     if (!ok) H5Ldelete(file.get(), name.c_str(), H5P_DEFAULT);
   }
   ok = H5Fflush(file.get(), H5F_SCOPE_GLOBAL) >= 0 && file.reset() && ok;
   if (!ok)
-    return Error{fmt::format("cannot write '{}': HDF5 failed writing group '{}'", path_, name)};
-  if (const int err = detail::sync_file(path_))
-    return Error{fmt::format("cannot write '{}': {}", path_, detail::errno_text(err))};
-  grids_[s.output_index] = std::move(grid);
-  return write_xdmf(path_, grids_);
+    return Error{fmt::format("cannot write '{}': HDF5 failed writing group '{}'", path, name)};
+  if (const int err = detail::sync_file(path))
+    return Error{fmt::format("cannot write '{}': {}", path, detail::errno_text(err))};
+  grids[s.output_index] = std::move(grid);
+  return write_xdmf(path, grids);
 }
 
-void H5Series::close() {
-  path_.clear();
-  grids_.clear();
-}
+}  // namespace
 
 // ---- the reader ---------------------------------------------------------------------------------
 
@@ -503,11 +500,13 @@ std::optional<Error> H5Reader::run(Snapshot& s) {
 
 }  // namespace
 
-namespace detail {
+namespace {
 
-std::variant<Snapshot, Error> read_h5(const std::string& path, const std::string& group_name) {
+/// The .h5 reader (detail::read_h5 forwards here).
+std::variant<Snapshot, Error> read_h5_group(const std::string& path,
+                                            const std::string& group_name) {
   Quiet quiet;
-  if (auto e = check_readable(path)) return *e;
+  if (auto e = detail::check_readable(path)) return *e;
   H5 file = open_file(path, H5F_ACC_RDONLY);
   if (!file) return Error{fmt::format("{}: not an HDF5 file", path)};
   std::string name = group_name;
@@ -520,9 +519,9 @@ std::variant<Snapshot, Error> read_h5(const std::string& path, const std::string
     if (name.empty()) return Error{fmt::format("{}: no complete output step", path)};
   }
   if (H5Lexists(file.get(), name.c_str(), H5P_DEFAULT) <= 0)
-    return Error{fmt::format("{}: no output step '{}'", path, printable(name))};
+    return Error{fmt::format("{}: no output step '{}'", path, detail::printable(name))};
   H5 group(H5Gopen2(file.get(), name.c_str(), H5P_DEFAULT), H5Gclose);
-  if (!group) return Error{fmt::format("{}: '{}' is not a group", path, printable(name))};
+  if (!group) return Error{fmt::format("{}: '{}' is not a group", path, detail::printable(name))};
   if (!is_complete(read_attributes(group.get())))
     return Error{
         fmt::format("{}:{}: incomplete output step (the run was interrupted while "
@@ -533,6 +532,14 @@ std::variant<Snapshot, Error> read_h5(const std::string& path, const std::string
   return s;
 }
 
-}  // namespace detail
+}  // namespace
 
 }  // namespace nrt::io
+
+extern "C" __attribute__((visibility("default"))) const nrt::io::detail::H5Module*
+nrt_hdf5_module() {
+  static const nrt::io::detail::H5Module table{nrt::io::detail::kH5ModuleVersion,
+                                               nrt::io::open_series, nrt::io::append_series,
+                                               nrt::io::read_h5_group};
+  return &table;
+}

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "h5_module.hpp"
 #include "io_detail.hpp"
 
 namespace nrt::io {
@@ -156,6 +157,8 @@ std::optional<Error> check_h5_in_child(const std::string& path, const std::strin
 
 std::variant<Snapshot, Error> read_h5_checked(const std::string& path, const std::string& group) {
   if (auto e = detail::check_readable(path)) return *e;
+  std::string why;  // the module is loaded here, not in the child (h5_module.hpp)
+  if (!detail::h5_module(&why)) return Error{fmt::format("cannot read '{}': {}", path, why)};
   if (auto e = check_h5_in_child(path, group)) return *e;
   return detail::read_h5(path, group);
 }

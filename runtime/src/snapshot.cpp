@@ -103,6 +103,14 @@ std::string transient_names(const StateBase& s) {
   return names;
 }
 
+std::string without_transient(const StateBase& s) {
+  const std::string names = s.transient_unknown ? transient_names(s) : std::string();
+  if (names.empty()) return names;
+  const bool one = names.find(',') == std::string::npos;
+  return " (without " + names + ", not state: every step assigns " + (one ? "it" : "them") +
+         " before reading " + (one ? "it" : "them") + ")";
+}
+
 void Backup::save(const StateBase& s) {
   arrays_.resize(s.arrays.size());
   bytes_ = 0;

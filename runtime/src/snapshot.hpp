@@ -22,6 +22,11 @@ std::string restore_state(StateBase& s, const io::Snapshot& snap);
 /// The names of the transient output fields, "F, M" ("" when there are none).
 std::string transient_names(const StateBase& s);
 
+/// What a failure message adds after the file that holds the last good state when that state
+/// was written after a restored backup (s.transient_unknown), i.e. without the transient
+/// fields: " (without F, M, not state: every step assigns them before reading them)", else "".
+std::string without_transient(const StateBase& s);
+
 /// A copy of the whole state in memory (arrays' real entries, globals, time, step, counters),
 /// without the transient arrays (traits.transient: every step assigns them before reading them).
 /// load() leaves those arrays' values as they are (sized to the restored count) and sets

@@ -350,6 +350,27 @@ TEST_F(E2E, DefaultBuildsUseThePrecompiledRuntimeHeader) {
   EXPECT_THAT(run(dir_, "./a --quiet --out out").code, 0);
 }
 
+// libhdf5 (and the ~8 MiB of libraries Debian's links) is not a dependency of a case: libnrt
+// loads lib/libnrt_hdf5.so when a run first writes or reads .h5 (runtime/src/h5_module.hpp).
+// NRT_HDF5_MODULE names another file: a missing one must only matter to an .h5 run, and there
+// give a clear error before anything is written.
+TEST_F(E2E, Hdf5IsLoadedOnlyByRunsThatUseIt) {
+  ASSERT_EQ(nautc_run("periodic.ntl -o a" + fast, dir_ + "/cache").code, 0);
+  Result deps = run(dir_, "ldd ./a");
+  ASSERT_EQ(deps.code, 0) << deps.err;
+  EXPECT_THAT(deps.out, Not(HasSubstr("hdf5")));
+  const std::string missing = "NRT_HDF5_MODULE=" + quote(dir_ + "/no/libnrt_hdf5.so") + " ";
+  EXPECT_EQ(run(dir_, missing + "./a --quiet --out vtk --format vtk").code, 0);
+  Result h5 = run(dir_, "./a --quiet --out h5 --format hdf5");
+  ASSERT_EQ(h5.code, 0) << h5.err;
+  EXPECT_TRUE(fs::exists(dir_ + "/h5/periodic.h5"));
+  Result bad = run(dir_, missing + "./a --quiet --out bad --format hdf5");
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_THAT(bad.err, HasSubstr("cannot load the runtime's HDF5 module: "));
+  EXPECT_THAT(bad.err, HasSubstr("no/libnrt_hdf5.so"));
+  EXPECT_FALSE(fs::exists(dir_ + "/bad/periodic.h5"));
+}
+
 TEST_F(E2E, CompilerFailureIsReportedAsAnInternalError) {
   const std::string fake = dir_ + "/fake-cxx";
   std::ofstream(fake) << "#!/bin/sh\n"

@@ -10,6 +10,7 @@
 // A snapshot that reads must be self-consistent (sizes match n and the dimension).
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
@@ -17,6 +18,7 @@
 
 #include "asan_report.hpp"
 #include "fuzz_common.hpp"
+#include "h5_module.hpp"
 #include "io_detail.hpp"
 #include "nrt/io.hpp"
 
@@ -74,6 +76,15 @@ extern "C" const char* __asan_default_options() {
 // opens.
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libhdf5_serial.so\n";
+}
+
+// The .h5 reader lives in lib/libnrt_hdf5.so, which libnrt loads on first use
+// (runtime/src/h5_module.hpp). Loaded here, before fuzzing starts, libFuzzer counts its coverage
+// from the first input on.
+extern "C" int LLVMFuzzerInitialize(int*, char***) {
+  std::string why;
+  if (!nrt::io::detail::h5_module(&why)) std::fprintf(stderr, "fuzz_snapshot: %s\n", why.c_str());
+  return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -396,7 +396,7 @@ int Driver::numerical_failure(std::int64_t failed_step) {
   std::string where;
   const char* what = failed_step >= 0 ? "; the last good state is in " : "; the state is in ";
   if (out_.enabled() && sched_.last_written_step != s_.step) {
-    if (write_output() == exit_ok) where = what + out_.last();
+    if (write_output() == exit_ok) where = what + out_.last() + without_transient(s_);
   } else if (out_.enabled()) {
     where = what + out_.last();
   }
