@@ -33,6 +33,11 @@ struct CodegenOptions {
   /// position updates share a list recorded by the first (same order as the cells: bit-equal).
   /// The MPI flavour sets it false (VerletList uses the serial State's grid and stale flag).
   bool verlet = true;
+  /// An all-pairs pass (serial flavour) whose sums are all proved symmetric or antisymmetric in i
+  /// and j (lower/symmetry.hpp) visits each unordered pair once and gives the term to both ends
+  /// (codegen/half.cpp, nrt/half_pairs.hpp); its tail equations then run in a loop of their own.
+  /// Equal to the full loop to rounding, not bit for bit. false: every ordered pair (--no-half).
+  bool half = true;
 };
 
 /// One reason the case cannot run on MPI ranks (nautc --mpi reports each as an error at `range`).

@@ -2,10 +2,12 @@
 /// Shared state of one code generation run (internal to codegen): the writer, the expression
 /// emitter and helpers for comments and #line directives.
 #include <string>
+#include <vector>
 
 #include "codegen/codegen.hpp"
 #include "codegen/expr.hpp"
 #include "codegen/writer.hpp"
+#include "lower/symmetry.hpp"
 
 namespace naut::codegen {
 
@@ -46,6 +48,15 @@ std::string cell_extreme(const Gen& g, const char* op);
 /// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
 /// neighbour pass has a constant or param radius, r is written, fusion on), else "" (verlet.cpp).
 std::string verlet_reach(const Gen& g);
+/// True when the instance's summand, radius or lets read the pair name `name` ("d_ij", "n_ij";
+/// an even power of d_ij does not count: it is written with d2) (step.cpp).
+bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const char* name);
+/// A serial all-pairs pass whose sums have the parities `parity` (lower/symmetry.hpp), visiting
+/// each unordered pair once: the HalfSum arrays H<id> and the nrt::half_pairs call (half.cpp).
+/// Needs: `n` and the positions `X` (nrt::SoaPositions) declared before it.
+void emit_half_pass(Gen& g, const lower::Loop& loop, const std::vector<lower::Parity>& parity);
+/// In the tail loop after emit_half_pass: each sum's value at i, `s<id>` (and its stored copy).
+void emit_half_values(Gen& g, const lower::Loop& loop);
 /// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.

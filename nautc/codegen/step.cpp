@@ -8,6 +8,7 @@
 #include <set>
 
 #include "codegen/gen.hpp"
+#include "lower/symmetry.hpp"
 #include "lower/walk.hpp"
 
 namespace naut::codegen {
@@ -38,6 +39,8 @@ bool uses_name(const ast::Program& p, const ast::Expr& e, const char* name) {
   return found;
 }
 
+}  // namespace
+
 bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const char* name) {
   if (inst.sum && uses_name(p, *inst.sum, name)) return true;
   if (inst.within && uses_name(p, *inst.within, name)) return true;
@@ -45,6 +48,8 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
     if (l.value && uses_name(p, *l.value, name)) return true;
   return false;
 }
+
+namespace {
 
 /// True when a cells loop can test its radii on d2 = |r_ij|^2 instead of d_ij (no square root
 /// per candidate): every radius is the same at every pair of the loop (a constant, param or
@@ -131,17 +136,21 @@ class LoopWriter {
     Writer& w = g_.w;
     split_ = loop_.kind == LoopKind::all_pairs && !ring_;
     for (const auto& s : loop_.sums) split_ = split_ && !inst(s).including_self;
+    half_ = split_ && g_.opt.half ? lower::half_loop_parities(g_.p, loop_)
+                                  : std::vector<lower::Parity>{};
     d2_ = tests_on_d2(g_.p, loop_);
     w.blank();
     w.line(header());
     w.open("{");
     prologue();
     if (ring_) ring();
+    if (!half_.empty()) emit_half_pass(g_, loop_, half_);  // half.cpp
     if (!loop_.body.empty())
       w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
     w.directive(pragma());
     w.open("for (int i = 0; i < n; ++i) {");
-    if (!loop_.sums.empty()) ring_ ? ring_values() : sums();
+    if (!loop_.sums.empty())
+      ring_ ? ring_values() : half_.empty() ? sums() : emit_half_values(g_, loop_);
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
     w.close();
     if (list_ == ListUse::build)
@@ -215,6 +224,7 @@ class LoopWriter {
     std::string h = fmt::format("// ---- loop {} ({}", number_, kind);
     if (!loop_.sums.empty())
       h += fmt::format(", {} pair sum{}", loop_.sums.size(), loop_.sums.size() > 1 ? "s" : "");
+    if (!half_.empty()) h += ", each pair once";
     if (!lines.empty())
       h += "): " + comment_text(lines);
     else
@@ -649,7 +659,8 @@ class LoopWriter {
   bool d2_ = false;      ///< the radii are tested on d2 (tests_on_d2)
   bool lane_q_ = false;  ///< the split loop's pair body calls Q.qpow (nrt/rsqrt.hpp)
   bool ring_ = false;    ///< writing the MPI ring pass of an all-pairs loop
-  int scalar_ = -1;      ///< the ring: the scalar field sent with r (-1: none)
+  std::vector<lower::Parity> half_;      ///< each pair once (half.cpp): the sums' parities
+  int scalar_ = -1;                      ///< the ring: the scalar field sent with r (-1: none)
   std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
   const std::map<int, std::string>* at_j_ = nullptr;
   const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums

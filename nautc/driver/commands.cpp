@@ -27,6 +27,7 @@ std::string generate(const FrontEnd& fe, const CompileArgs& a) {
   co.case_name = file_stem(a.input);
   co.source_name = std::filesystem::path(a.input).filename().string();
   co.line_directives = a.line_directives;
+  co.half = a.half;
   co.verlet = !a.build.mpi;  // the Verlet list needs the serial State (nrt/verlet.hpp)
   std::error_code ec;
   const auto dir =

@@ -15,6 +15,7 @@ struct CompileArgs {
   std::string emit_cpp;      ///< --emit-cpp FILE
   std::string emit_project;  ///< --emit-project DIR
   bool fusion = true;
+  bool half = true;  ///< all-pairs passes visit each pair once where proved (--no-half: off)
   bool line_directives = true;
   BuildOptions build;
 };

@@ -72,7 +72,7 @@ int run_compile(int argc, char** argv) {
       "  nautc prepare                     precompile the runtime header (faster first builds)\n",
       "nautc"};
   CompileArgs a;
-  bool version = false, no_native = false, no_fusion = false, no_line = false;
+  bool version = false, no_native = false, no_fusion = false, no_line = false, no_half = false;
   app.add_option("CASE", a.input, "the .ntl case");
   app.add_option("-o,--output", a.output, "the executable to write (default: the case's name)");
   app.add_option("--emit-cpp", a.emit_cpp, "write the generated C++ to FILE");
@@ -83,6 +83,9 @@ int run_compile(int argc, char** argv) {
                "do not compile for this machine's CPU (no -march=native)");
   app.add_flag("--debug", a.build.debug, "build with debug information (-g; -O0 unless --opt)");
   app.add_flag("--no-fusion", no_fusion, "one loop per equation (no loop or pair-pass fusion)");
+  app.add_flag("--no-half", no_half,
+               "all-pairs passes (`within all`) visit every ordered pair, even where the sums are "
+               "proved (anti)symmetric and each pair could be visited once (Newton's third law)");
   app.add_flag("--no-line", no_line, "no #line directives back to the .ntl source");
   app.add_flag("--mpi", a.build.mpi,
                "build an MPI executable (Open MPI, parallel HDF5; run with mpiexec -n N)");
@@ -100,6 +103,7 @@ int run_compile(int argc, char** argv) {
   a.build.native = !no_native;
   a.build.opt_given = app.count("--opt") > 0;
   a.fusion = !no_fusion;
+  a.half = !no_half;
   a.line_directives = !no_line;
   if (a.input.empty()) {
     std::cerr << "nautc: error: no case given\n" << app.help();

@@ -9,3 +9,13 @@ target_compile_definitions(test_verlet_e2e PRIVATE
   VERLET_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/verlet.ntl"
   VERLET_WORK="${CMAKE_CURRENT_BINARY_DIR}/verlet_work")
 add_dependencies(test_verlet_e2e nautc nrt)
+
+# The half all-pairs loop end to end (cases/half_gravity.ntl): with and without --no-half,
+# 1 and 2 threads, a restart. About 10 s (two builds; the runs take milliseconds).
+naut_gtest(test_half_e2e e2e SOURCES half_e2e_test.cpp DEPS nrt
+  PROPERTIES TIMEOUT 300 RESOURCE_LOCK half_work)
+target_compile_definitions(test_half_e2e PRIVATE
+  NAUTC_PATH="$<TARGET_FILE:nautc>"
+  HALF_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/half_gravity.ntl"
+  HALF_WORK="${CMAKE_CURRENT_BINARY_DIR}/half_work")
+add_dependencies(test_half_e2e nautc nrt)

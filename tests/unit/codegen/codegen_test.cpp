@@ -276,6 +276,51 @@ TEST(Codegen, AllPairsLoopSkipsSelfWithoutABranchInLanes) {
   EXPECT_THAT(with_self, Not(HasSubstr("nrt::Lanes")));
 }
 
+/// An all-pairs sum proved antisymmetric (m[i] m[j] r_ij) visits each pair once
+/// (nrt::half_pairs, the j end gets -term) and its equation runs in a loop after the pass;
+/// --no-half (CodegenOptions::half) and an unprovable sum (m[j] r_ij) keep the full loop.
+TEST(Codegen, ProvedAllPairsSumsVisitEachPairOnce) {
+  auto antisymmetric = [](Fixture& f) {
+    f.b.field("m");
+    f.b.field("a", Shape::vector);
+    f.b.eq("a",
+           f.b.pair(B::mul(B::mul(f.b.at("m", Side::i), f.b.at("m", Side::j)), f.b.name("r_ij")),
+                    ast::WithinKind::all));
+  };
+  Fixture f;
+  antisymmetric(f);
+  const std::string cpp = f.generate();
+  const std::size_t serial = cpp.find("#else");
+  ASSERT_NE(serial, std::string::npos);
+  const std::string s = cpp.substr(serial);
+  EXPECT_THAT(s, HasSubstr("each pair once"));
+  EXPECT_THAT(s, HasSubstr("nrt::HalfSum<V> H0(n);  // p0: antisymmetric"));
+  EXPECT_THAT(s, HasSubstr("nrt::half_pairs(n, [&](const int i, const int jb, const int je) {"));
+  EXPECT_THAT(s, HasSubstr("nrt::for_each_in(jb, je, [&](const int j, int, auto& Q) {"));
+  EXPECT_THAT(s, HasSubstr("Q.add(s0_l, term);"));
+  EXPECT_THAT(s, HasSubstr("Q.sub_at(H0, j, term);"));
+  EXPECT_THAT(s, HasSubstr("H0.add(i, nrt::lane_total<V>(s0_l));"));
+  EXPECT_THAT(s, HasSubstr("const V s0 = H0.at(i);"));
+  EXPECT_THAT(s, Not(HasSubstr("for_each_other")));
+  EXPECT_THAT(cpp.substr(0, serial), HasSubstr("ring_pass"));  // MPI: unchanged
+  CodegenOptions off;
+  off.half = false;
+  Fixture g;
+  antisymmetric(g);
+  const std::string full = g.generate(off);
+  EXPECT_THAT(full, HasSubstr("nrt::for_each_other(i, n,"));
+  EXPECT_THAT(full, Not(HasSubstr("half_pairs")));
+  Fixture one_sided;  // m[j] r_ij: not antisymmetric
+  one_sided.b.field("m");
+  one_sided.b.field("a", Shape::vector);
+  one_sided.b.eq("a",
+                 one_sided.b.pair(B::mul(one_sided.b.at("m", Side::j), one_sided.b.name("r_ij")),
+                                  ast::WithinKind::all));
+  const std::string unproved = one_sided.generate();
+  EXPECT_THAT(unproved, HasSubstr("nrt::for_each_other(i, n,"));
+  EXPECT_THAT(unproved, Not(HasSubstr("half_pairs")));
+}
+
 /// In a lane-split all-pairs pass, x^-(k+1/2) and divisions by x^(k+1/2) or sqrt(x) are
 /// Q.qpow products (nrt/rsqrt.hpp) and the sums add through Q; other powers and neighbour
 /// passes keep the IEEE forms.
