@@ -10,13 +10,18 @@
 ///     [cell_begin(c), cell_end(c)): real particles [0, n), ghosts [n, n + n_ghost); when no
 ///     axis has ghosts (all cut-off) the padding cells are empty, consecutive cells' ranges
 ///     meet, and the ranges are one array of cell starts (4 bytes per cell instead of 8);
-///   - `sort` computes a stable counting-sort permutation by cell (identity if already sorted);
+///   - `sort` computes the stable permutation by cell (none if already sorted): a counting sort,
+///     or, when n is unchanged since the last build and few particles changed cell, a merge of
+///     those movers into the kept order that permutes only the index range they displace (the
+///     same permutation, so the order stays a function of positions, array order and n only);
+///     the cost is then O(n) for the cells' check plus the displaced range, not O(cells);
 ///   - `build_ghosts` creates, for every real particle in the first or last cell layer of a
 ///     periodic or symmetric axis, its image across that face, and for corners/edges every
 ///     combination over the axes involved; a periodic image is shifted by the box length, a
 ///     mirror image is 2*max - x or 2*min - x; ghosts are sorted by padding cell, in source order
-///     within a cell. The ghost list depends only on the particles' cells, so it is kept (only
-///     positions are recomputed) when no particle changed cell;
+///     within a cell. The ghost list depends only on the particles' cells and the indices of the
+///     first/last-layer particles, so it is kept (only positions are recomputed) unless one of
+///     those moved or was displaced; its ranges are set over the padding cells only;
 ///   - `refresh` sets the ghost entries of one array from their sources: vectors flip the
 ///     component of each mirrored axis, matrices become F M F with F = diag(+-1), antisymmetric
 ///     fields are negated once per mirrored axis (so a doubly mirrored corner keeps its sign);
@@ -25,6 +30,7 @@
 /// instead of a local index), placed in the padding cells of the rank's sub-box; the index
 /// layout, the cell ranges and the generated loops stay as they are.
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "nrt/domain.hpp"
@@ -48,18 +54,31 @@ class Neighbours {
   void setup(const Domain<D>& dom);
   const Domain<D>& domain() const { return dom_; }
 
-  /// Cells of r[0, n) and the stable permutation that sorts them: after it, perm()[k] is the old
-  /// index of the particle now at k. Returns false when the order is already sorted (perm() is
-  /// then null). The permutation lives in the cells' storage: it stays valid until
-  /// build_ghosts, which first sets the (sorted) cells again.
+  /// Cells of r[0, n) and the stable permutation that sorts them by cell: after it, for k in
+  /// [perm_begin(), perm_end()), perm()[k - perm_begin()] is the old index of the particle now at
+  /// k (every other index stays where it is). Returns false when the order is already sorted
+  /// (perm() is then null). When n is unchanged since the last build and few particles changed
+  /// cell, the permutation is merged from the movers alone and spans only the indices they
+  /// displace; either way it is the same stable sort. The permutation lives in the cells'
+  /// storage (or a scratch): it stays valid until build_ghosts, which first sets the (sorted)
+  /// cells again.
   bool sort(const Vec<D>* r, int n);
-  const int* perm() const { return perm_pending_ ? cell_.data() : nullptr; }
+  const int* perm() const {
+    return pending_ == Pending::full      ? cell_.data()
+           : pending_ == Pending::partial ? perm_.data()
+                                          : nullptr;
+  }
+  int perm_begin() const { return pending_ == Pending::partial ? perm_begin_ : 0; }
+  int perm_end() const { return pending_ == Pending::partial ? perm_end_ : n_; }
 
   /// With r[0, n) sorted (after applying perm): records ghosts and their cells, fills cell ranges
-  /// (kept as they are when no particle changed cell since the last build: `ghosts_changed()`).
-  /// Returns the number of ghosts; ghost positions are then written by `ghost_positions`.
+  /// (kept as they are when no particle changed cell since the last build; only the cells
+  /// between the lowest and highest cell a particle left or entered are set again; the ghosts are
+  /// rebuilt only when a particle of the first or last layer moved or was displaced:
+  /// `ghosts_changed()`). Returns the number of ghosts; ghost positions are then written by
+  /// `ghost_positions`.
   int build_ghosts(const Vec<D>* r, int n);
-  bool ghosts_changed() const { return changed_; }
+  bool ghosts_changed() const { return ghosts_changed_; }
   /// Writes the positions of the ghosts into r[n, n + n_ghost).
   void ghost_positions(Vec<D>* r) const;
 
@@ -91,10 +110,27 @@ class Neighbours {
   double cell_width(int a) const { return width_[a]; }
   const std::vector<GhostSource>& ghosts() const { return ghosts_; }
 
+  /// How the builds so far found their order (for tests and profiles): a full counting sort,
+  /// merged from the movers, or already sorted (including: no particle changed cell).
+  struct SortStats {
+    long full = 0, merged = 0, in_order = 0;
+  };
+  const SortStats& sort_stats() const { return stats_; }
+
  private:
+  enum class Pending : std::uint8_t { none, full, partial };
+  struct Mover {
+    int cell, index, old;  // new cell, array index, the cell at the last build
+  };
   int interior_cell(const Vec<D>& x, unsigned& faces) const;
+  bool sort_moved(const Vec<D>* r);
+  bool counting_sort(const Vec<D>* r);
+  bool merge_movers();
+  void fix_displaced(const Vec<D>* r);
   void add_ghosts_of(int i);
-  void ghost_ranges(int n, int ng);
+  void real_ranges(int lo, int hi);
+  void moved_ranges();
+  void rebuild_ghosts(int n);
   void sorted_cells();
 
   Domain<D> dom_{};
@@ -105,9 +141,16 @@ class Neighbours {
   int stencil_size_ = 0;
   int stencil_[27] = {};
   int n_ = 0;
-  bool perm_pending_ = false;  // cell_ holds sort()'s permutation, not the cells
-  int pair_shift_ = 1;         // 1: range_ holds (begin, end) per cell; 0: starts only (no ghosts)
+  Pending pending_ = Pending::none;  // full: cell_ holds sort()'s permutation, not the cells;
+                                     // partial: perm_ holds it for [perm_begin_, perm_end_)
+  int perm_begin_ = 0, perm_end_ = 0;
+  int span_lo_ = 0, span_hi_ = -1;  // the cells whose ranges the next build sets again
+  bool span_of_movers_ = false;     // movers_ holds every mover: only their spans are set
+  bool ghosts_dirty_ = true, ghosts_changed_ = true;
+  int pair_shift_ = 1;  // 1: range_ holds (begin, end) per cell; 0: starts only (no ghosts)
   bool built_ = false, changed_ = true;
+  bool awaiting_build_ = false;  // a sort happened, its build_ghosts not yet
+  SortStats stats_{};
 
   std::vector<int> cell_;                      // cell of each real particle (sorted order after
                                                // build_ghosts; the sort permutation in between)
@@ -115,6 +158,10 @@ class Neighbours {
                                                // starts (cells_total + 1) when there are no ghosts;
                                                // the counting sort's scratch in sort()
   std::vector<std::uint8_t> padding_;          // 1 for the cells of the padding layer (ghosts only)
+  std::vector<int> padding_cells_;             // the padding cells in order (when ghosts exist)
+  std::vector<Mover> movers_, movers_sorted_;  // particles that changed cell (index order; by cell)
+  std::vector<int> perm_;                      // the merged permutation of [perm_begin_, perm_end_)
+  std::vector<std::pair<int, int>> spans_;     // cells lo..hi between a mover's old and new cell
   std::vector<std::uint8_t> face_, face_tmp_;  // per particle: 2 bits per axis, low / high layer
                                                // (empty when every axis is cut-off)
   unsigned face_mask_ = 0;                     // the bits of non-cutoff axes

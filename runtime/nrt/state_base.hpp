@@ -121,6 +121,9 @@ class StateBase {
   void resize_arrays(std::size_t size);
   /// Applies a sort permutation (new k <- old perm[k]) to the first `count` entries of every array.
   void permute_arrays(const int* perm, int count);
+  /// The same for the entries [begin, end) only: new k <- old perm[k - begin] (every perm entry
+  /// in [begin, end)); the other entries stay.
+  void permute_arrays(const int* perm, int begin, int end);
   /// Keeps the entries with keep[i] != 0 (stable) of the n real particles.
   void compact_arrays(const std::uint8_t* keep, int kept);
   /// Lowest-index non-finite value of any real-valued array among the n particles: reports it
@@ -137,6 +140,7 @@ class StateBase {
 
  private:
   std::string error_;
+  std::vector<unsigned char> permute_scratch_;  // a small permuted range's gather buffer
 };
 
 /// Wall-clock seconds (steady clock), for profiles.

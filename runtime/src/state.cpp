@@ -18,18 +18,18 @@ struct Blob {
   unsigned char b[B];
 };
 
-/// a[k] <- a[perm[k]] for k < count, in place: each cycle of the permutation is walked once
-/// (`done`: one bit per entry, cleared by the caller). Pure data movement, so the result is
-/// the same bits as a gather into a copy.
+/// a[k] <- a[base + perm[k]] for k < count, in place (perm's entries are base + [0, count)):
+/// each cycle of the permutation is walked once (`done`: one bit per entry, cleared by the
+/// caller). Pure data movement, so the result is the same bits as a gather into a copy.
 template <class T>
-void permute_cycles(T* a, const int* perm, int count, std::uint64_t* done) {
+void permute_cycles(T* a, const int* perm, int count, int base, std::uint64_t* done) {
   for (int s = 0; s < count; ++s) {
     if ((done[s >> 6] >> (s & 63) & 1u) != 0u) continue;
     done[s >> 6] |= std::uint64_t{1} << (s & 63);
-    if (perm[s] == s) continue;
+    if (perm[s] - base == s) continue;
     const T first = a[s];
     int k = s;
-    for (int next = perm[k]; next != s; next = perm[k]) {
+    for (int next = perm[k] - base; next != s; next = perm[k] - base) {
       a[k] = a[next];
       done[next >> 6] |= std::uint64_t{1} << (next & 63);
       k = next;
@@ -38,31 +38,46 @@ void permute_cycles(T* a, const int* perm, int count, std::uint64_t* done) {
   }
 }
 
+/// The permutation's arguments: the new k <- old perm[k - begin] for k in [begin, begin + count).
+struct PermRange {
+  const int* perm;
+  int begin, count;
+};
+
+/// In place by cycles (`done`), or with a `scratch` of count entries: a gather, then one copy
+/// back (faster for a short range).
 template <int B>
-void permute_blobs(unsigned char* data, const int* perm, int count, std::uint64_t* done) {
-  permute_cycles(reinterpret_cast<Blob<B>*>(data), perm, count, done);
+void permute_blobs(unsigned char* data, PermRange p, std::uint64_t* done, unsigned char* scratch) {
+  auto* a = reinterpret_cast<Blob<B>*>(data);
+  if (scratch == nullptr) return permute_cycles(a + p.begin, p.perm, p.count, p.begin, done);
+  auto* t = reinterpret_cast<Blob<B>*>(scratch);
+  for (int k = 0; k < p.count; ++k) t[k] = a[p.perm[k]];
+  std::memcpy(a + p.begin, t, static_cast<std::size_t>(p.count) * B);
 }
 
-void permute_any(int size, unsigned char* data, const int* perm, int count, std::uint64_t* done) {
+void permute_any(int size, unsigned char* data, PermRange p, std::uint64_t* done,
+                 unsigned char* scratch = nullptr) {
+  const int* perm = p.perm;
+  const int count = p.count;
   switch (size) {
     case 4:
-      return permute_blobs<4>(data, perm, count, done);
+      return permute_blobs<4>(data, p, done, scratch);
     case 8:
-      return permute_blobs<8>(data, perm, count, done);
+      return permute_blobs<8>(data, p, done, scratch);
     case 16:
-      return permute_blobs<16>(data, perm, count, done);
+      return permute_blobs<16>(data, p, done, scratch);
     case 24:
-      return permute_blobs<24>(data, perm, count, done);
+      return permute_blobs<24>(data, p, done, scratch);
     case 32:
-      return permute_blobs<32>(data, perm, count, done);
+      return permute_blobs<32>(data, p, done, scratch);
     case 72:
-      return permute_blobs<72>(data, perm, count, done);
+      return permute_blobs<72>(data, p, done, scratch);
     default: {
       std::vector<unsigned char> copy(static_cast<std::size_t>(count) * size);
       for (int k = 0; k < count; ++k)
         std::memcpy(copy.data() + static_cast<std::size_t>(k) * size,
                     data + static_cast<std::size_t>(perm[k]) * size, size);
-      std::memcpy(data, copy.data(), copy.size());
+      std::memcpy(data + static_cast<std::size_t>(p.begin) * size, copy.data(), copy.size());
     }
   }
 }
@@ -73,9 +88,23 @@ void StateBase::resize_arrays(std::size_t size) {
 }
 
 void StateBase::permute_arrays(const int* perm, int count) {
+  permute_arrays(perm, 0, count);
+}
+
+void StateBase::permute_arrays(const int* perm, int begin, int end) {
   // In place, one array per thread (no copy of any array; each thread its own bit set).
   const int na = static_cast<int>(arrays.size());
+  const int count = end - begin;
   const std::size_t words = (static_cast<std::size_t>(count) + 63) / 64;
+  if (count <= 4096) {  // a few moved particles' range: a gather each, no thread team
+    std::size_t widest = 0;
+    for (const ArrayRef& a : arrays) widest = std::max<std::size_t>(widest, a.elem_size);
+    permute_scratch_.resize(widest * static_cast<std::size_t>(count));
+    for (ArrayRef& a : arrays)
+      permute_any(a.elem_size, static_cast<unsigned char*>(a.data(a.vec)),
+                  PermRange{perm, begin, count}, nullptr, permute_scratch_.data());
+    return;
+  }
 #pragma omp parallel if (count > 16384)
   {
     std::vector<std::uint64_t> done(words);
@@ -83,8 +112,8 @@ void StateBase::permute_arrays(const int* perm, int count) {
     for (int k = 0; k < na; ++k) {
       std::fill(done.begin(), done.end(), 0);
       ArrayRef& a = arrays[k];
-      permute_any(a.elem_size, static_cast<unsigned char*>(a.data(a.vec)), perm, count,
-                  done.data());
+      permute_any(a.elem_size, static_cast<unsigned char*>(a.data(a.vec)),
+                  PermRange{perm, begin, count}, done.data());
     }
   }
 }

@@ -47,7 +47,7 @@ void StateCore<D>::rebuild() {
   const double t0 = profiling ? wall_seconds() : 0.0;
   const bool permuted = nb_.sort(positions(), n);  // arrays hold >= n entries here
   const double t1 = profiling ? wall_seconds() : 0.0;
-  if (permuted) permute_arrays(nb_.perm(), n);
+  if (permuted) permute_arrays(nb_.perm(), nb_.perm_begin(), nb_.perm_end());
   const double t2 = profiling ? wall_seconds() : 0.0;
   const int ng = nb_.build_ghosts(positions(), n);
   resize_arrays(static_cast<std::size_t>(n) + ng);  // no-op when the ghost count is unchanged
