@@ -48,6 +48,9 @@ std::string cell_extreme(const Gen& g, const char* op);
 /// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
 /// neighbour pass has a constant or param radius, r is written, fusion on), else "" (verlet.cpp).
 std::string verlet_reach(const Gen& g);
+/// Whether the Verlet list must hold j == i: some neighbour pass of the step sums `including
+/// self` (else the list leaves i out of its own candidates: 4 bytes per particle).
+bool verlet_self(const Gen& g);
 /// True when the instance's summand, radius or lets read the pair name `name` ("d_ij", "n_ij";
 /// an even power of d_ij does not count: it is written with d2) (step.cpp).
 bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const char* name);

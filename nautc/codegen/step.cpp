@@ -240,7 +240,11 @@ class LoopWriter {
       w.line("s.neighbours();  // sort now: a later pass must not reorder the stored sums");
     if (loop_.kind == LoopKind::cells) {
       if (verlet_)
-        w.line("const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max);  // kept or rebuilt");
+        w.line(
+            verlet_self(g_)
+                ? "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max);  // kept or rebuilt"
+                : "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max, false);  // kept or "
+                  "rebuilt, without j == i");
       w.line("const auto& nb = s.neighbours();");
       for (int f : loop_.refresh)
         w.line(fmt::format("s.refresh({}{});", g_.ex.field_array(f),

@@ -136,4 +136,14 @@ std::string verlet_reach(const Gen& g) {
   return reach;
 }
 
+bool verlet_self(const Gen& g) {
+  for (const auto& st : g.lp.stages) {
+    const auto* l = std::get_if<Loop>(&st);
+    if (!l || l->kind != LoopKind::cells) continue;
+    for (const auto& s : l->sums)
+      if (g.p.pair_instances.at(s.instance).including_self) return true;
+  }
+  return false;
+}
+
 }  // namespace naut::codegen

@@ -6,9 +6,10 @@
 /// Needs: a neighbour structure NB with the accessors of the generated cell loop (cell_of,
 /// stencil_size, stencil, cell_begin, cell_end: nrt::Neighbours<D>, nrt::mpi::Halo<D>) and the
 /// positions of its real and ghost entries.
-/// Guarantees: after build(nb, r, n, reach2), the entries [begin(i), end(i)) of particle i are
-/// exactly the j of the cell loop of i with |r_j - r_i|^2 < reach2 (j == i included), in the
-/// cell loop's order (stencil offset, then index in the cell). A pass that reads them with its
+/// Guarantees: after build(nb, r, n, reach2, self), the entries [begin(i), end(i)) of particle i
+/// are exactly the j of the cell loop of i with |r_j - r_i|^2 < reach2 (j == i included only
+/// with `self`: generated code passes false when no pass sums `including self`), in the cell
+/// loop's order (stencil offset, then index in the cell). A pass that reads them with its
 /// own reach test (reach <= the list's) therefore sums the same terms in the same order as the
 /// cell loop: results are bit-identical to scanning the cells.
 /// Storage: build() packs the entries (compressed rows: 32-bit indices, one 32-bit offset per
@@ -33,8 +34,9 @@ class PairList {
   /// otherwise, or when a region overflows, a counting pass sets the offsets and a second pass
   /// fills them. The entries are the same either way.
   template <class NB, class V>
-  void build(const NB& nb, const V* r, int n, double reach2) {
+  void build(const NB& nb, const V* r, int n, double reach2, bool self = true) {
     const bool again = packed_ && n_ == n && !begin_.empty();
+    self_ = self;
     n_ = n;
     packed_ = true;
     std::vector<int>().swap(count_);  // only the recording layout uses it
@@ -92,13 +94,14 @@ class PairList {
     int* off = begin_.data();
     off[0] = 0;
 #pragma omp parallel for schedule(static) if (n > 4096)
-    for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2);
+    for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_);
     for (int i = 0; i < n; ++i) off[i + 1] += off[i];
     const std::size_t total = static_cast<std::size_t>(off[n]);
     resize_exact(index_, total, total / 16);
     int* idx = index_.data();
 #pragma omp parallel for schedule(static) if (n > 4096)
-    for (int i = 0; i < n; ++i) fill_packed(nb, r, i, reach2, idx + off[i], off[i + 1] - off[i]);
+    for (int i = 0; i < n; ++i)
+      fill_packed(nb, r, i, reach2, self_, idx + off[i], off[i + 1] - off[i]);
   }
 
   /// The one-pass build over chunks of `chunk` particles, each writing from a start sized by the
@@ -124,7 +127,7 @@ class PairList {
       const int room = static_cast<int>(start[t + 1] - start[t]);
       int used = 0;
       for (int i = a; i < b; ++i) {
-        const int c = fill_bounded(nb, r, i, reach2, out + used, room - used);
+        const int c = fill_bounded(nb, r, i, reach2, self_, out + used, room - used);
         cnt[i] = c;
         used += c;
         if (used > room) {
@@ -152,7 +155,8 @@ class PairList {
   /// The candidates of i written into out[0, room) (branch-free; a candidate past the room
   /// goes to a dummy). Returns their number (> room: overflowed).
   template <class NB, class V>
-  static int fill_bounded(const NB& nb, const V* r, int i, double reach2, int* out, int room) {
+  static int fill_bounded(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
+                          int room) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0, dummy = 0;
@@ -160,7 +164,7 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        const bool keep = dot(d, d) < reach2;
+        const bool keep = dot(d, d) < reach2 && (self || j != i);
         *(keep && c < room ? out + c : &dummy) = j;
         c += keep ? 1 : 0;
       }
@@ -180,7 +184,7 @@ class PairList {
 
   /// The number of candidates of i within reach2 (branch-free).
   template <class NB, class V>
-  static int count_within(const NB& nb, const V* r, int i, double reach2) {
+  static int count_within(const NB& nb, const V* r, int i, double reach2, bool self) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0;
@@ -188,7 +192,7 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        c += dot(d, d) < reach2 ? 1 : 0;
+        c += dot(d, d) < reach2 && (self || j != i) ? 1 : 0;
       }
     }
     return c;
@@ -198,7 +202,8 @@ class PairList {
   /// rejected candidate is written to a dummy; the cursor advances only for the kept ones); the
   /// cells after the one holding the last candidate are not scanned.
   template <class NB, class V>
-  static void fill_packed(const NB& nb, const V* r, int i, double reach2, int* out, int count) {
+  static void fill_packed(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
+                          int count) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0, dummy = 0;
@@ -206,7 +211,7 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        const bool keep = dot(d, d) < reach2;
+        const bool keep = dot(d, d) < reach2 && (self || j != i);
         *(keep && c < count ? out + c : &dummy) = j;
         c += keep ? 1 : 0;
       }
@@ -218,6 +223,7 @@ class PairList {
   std::vector<int> begin_;  ///< n + 1: first entry of each particle (packed: also the ends)
   std::vector<int> count_;  ///< recording layout: end entry of each particle
   bool packed_ = false;
+  bool self_ = true;  ///< j == i is an entry (build's `self`)
   std::vector<int> index_;
 };
 

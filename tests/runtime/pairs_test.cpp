@@ -154,6 +154,32 @@ TEST(PairList, RebuiltInOnePassOrCountedWhenARegionOverflows) {
   }
 }
 
+// Without `self` (no pass sums `including self`), every particle's entries are those with self
+// minus i itself, in the same order, in the counted and in the one-pass build, and the list
+// holds exactly n entries fewer.
+TEST(PairList, WithoutSelfLeavesOnlyIOutOfItsOwnEntries) {
+  nrt::State<Case3> s;
+  fill(s, 3000, 0, 41u);
+  const auto& nb = s.neighbours();
+  nrt::PairList with, without;
+  for (int pass = 1; pass <= 2; ++pass) {  // counted, then one-pass (same n)
+    with.build(nb, s.p.r.data(), s.n, 0.01);
+    without.build(nb, s.p.r.data(), s.n, 0.01, false);
+    EXPECT_EQ(without.passes(), pass == 1 ? 2 : 1);
+    long entries_with = 0, entries_without = 0;
+    for (int i = 0; i < s.n; ++i) {
+      std::vector<int> a, b;
+      for (int k = with.begin(i); k < with.end(i); ++k)
+        if (with.at(k) != i) a.push_back(with.at(k));
+      for (int k = without.begin(i); k < without.end(i); ++k) b.push_back(without.at(k));
+      ASSERT_EQ(a, b) << "particle " << i << ", pass " << pass;
+      entries_with += with.count(i);
+      entries_without += without.count(i);
+    }
+    EXPECT_EQ(entries_with - entries_without, s.n);
+  }
+}
+
 /// What a recording pass does (nautc/codegen/step.cpp): the branch-free cursor over the cells.
 void record(const nrt::State<Case3>& s, const nrt::Neighbours<3>& nb, nrt::PairList& list,
             double reach2) {

@@ -579,13 +579,26 @@ TEST(Codegen, ConstantRadiiGiveAVerletListKeptAcrossPositionUpdates) {
   const std::string cpp = f.generate();
   EXPECT_THAT(cpp, HasSubstr("nrt::VerletList<2>& verlet() {"));
   EXPECT_THAT(cpp, HasSubstr("f(\"nrt.list_r\", nrt_list_r, nrt::FieldTraits{false, true});"));
-  EXPECT_EQ(count_of(cpp, "VL.prepare(s, P.r, P.nrt_list_r, reach_max);"), 2u);
+  // No sum is `including self`: the list leaves j == i out (4 bytes per particle).
+  EXPECT_EQ(count_of(cpp, "VL.prepare(s, P.r, P.nrt_list_r, reach_max, false);"), 2u);
   EXPECT_EQ(count_of(cpp, "L.begin(i)"), 2u);
   EXPECT_EQ(count_of(cpp, "nb.stencil_size()"), 0u);
   const auto moved = cpp.find("s.moved();");
   ASSERT_NE(moved, std::string::npos);
   EXPECT_NE(cpp.find("VL.moved(s, P.r, P.nrt_list_r, reach_max);", moved), std::string::npos);
   EXPECT_THAT(cpp, Not(HasSubstr("pair_list()")));
+  // One sum `including self` (within the cell size, like the first): the list keeps j == i.
+  Fixture self;
+  self.b.field("c");
+  self.b.field("d");
+  self.b.field("v", Shape::vector);
+  self.b.eq("c", self.b.pair(self.b.at("d", Side::j)));
+  self.b.eq("d",
+            self.b.pair(self.b.at("c", Side::j), ast::WithinKind::cell, nullptr, nullptr, true));
+  self.b.eq("r", B::add(self.b.name("r"), B::mul(self.b.name("v"), self.b.name("dt"))));
+  const std::string with_self = self.generate();
+  EXPECT_EQ(count_of(with_self, "VL.prepare(s, P.r, P.nrt_list_r, reach_max);"), 2u);
+  EXPECT_EQ(count_of(with_self, "reach_max, false);"), 0u);
   // Without fusion (the reference form) the passes scan their cells and there is no list.
   Fixture ref;
   ref.b.field("c");
