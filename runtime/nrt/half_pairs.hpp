@@ -61,100 +61,13 @@ class HalfSum {
   double* p_[components] = {};
 };
 
-/// The first call of a pair in a block: records the Q.qpow arguments, adds nothing (as
-/// nrt::LaneCollect; not derived from it: GCC then keeps the object out of the simd lanes).
-class HalfCollect {
- public:
-  HalfCollect(RsqrtBlock& b, int lane) : b_(b), l_(lane) {}
-  __attribute__((always_inline)) double qpow(double x, int q) {
-    if (rsqrt_exponent(q) && k_ < RsqrtBlock::slots) b_.x[k_++][l_] = x;
-    return nrt::qpow(x, q);
-  }
-  template <class A, class T>
-  void add(A&, const T&) {}
-  template <class H, class T>
-  void add_at(H&, int, const T&) {}
-  template <class H, class T>
-  void sub_at(H&, int, const T&) {}
-
- private:
-  RsqrtBlock& b_;
-  int l_;
-  int k_ = 0;
-};
-
-/// The second call (as nrt::LaneUse): Q.qpow refines its start; Q.add adds into i's lane,
-/// Q.add_at / Q.sub_at into j's entry of a HalfSum.
-class HalfUse {
- public:
-  HalfUse(const RsqrtBlock& b, int lane) : b_(b), l_(lane) {}
-  __attribute__((always_inline)) double qpow(double x, int q) {
-    if (rsqrt_exponent(q) && k_ < RsqrtBlock::slots) return rsqrt_pow(x, b_.y[k_++][l_], q);
-    return nrt::qpow(x, q);
-  }
-  template <class A, class T>
-  __attribute__((always_inline)) void add(A& acc, const T& t) {
-    lane_add(acc, l_, t);
-  }
-  template <class H, class T>
-  __attribute__((always_inline)) void add_at(H& h, int j, const T& t) {
-    for (int k = 0; k < H::components; ++k) h.component_array(k)[j] += component(t, k);
-  }
-  template <class H, class T>
-  __attribute__((always_inline)) void sub_at(H& h, int j, const T& t) {
-    for (int k = 0; k < H::components; ++k) h.component_array(k)[j] -= component(t, k);
-  }
-
- private:
-  const RsqrtBlock& b_;
-  int l_;
-  int k_ = 0;
-};
-
-namespace detail {
-
-/// detail::lane_block (nrt/pairs.hpp) with the half-pass Q objects.
-template <int L, bool Full, class F>
-__attribute__((always_inline)) inline void half_block(int j0, int m, F& pair) {
-  RsqrtBlock b;
-  for (int k = 0; k < RsqrtBlock::slots; ++k)
-    for (int l = 0; l < L; ++l) b.x[k][l] = 1.0;
-  if constexpr (Full) {
-#pragma omp simd
-    for (int l = 0; l < L; ++l) {
-      HalfCollect q(b, l);
-      pair(j0 + l, l, q);
-    }
-  } else {
-    for (int l = 0; l < m; ++l) {
-      HalfCollect q(b, l);
-      pair(j0 + l, l, q);
-    }
-  }
-  for (int k = 0; k < RsqrtBlock::slots; ++k) rsqrt_start(b.x[k], b.y[k]);
-  if constexpr (Full) {
-#pragma omp simd
-    for (int l = 0; l < L; ++l) {
-      HalfUse q(b, l);
-      pair(j0 + l, l, q);
-    }
-  } else {
-    for (int l = 0; l < m; ++l) {
-      HalfUse q(b, l);
-      pair(j0 + l, l, q);
-    }
-  }
-}
-
-}  // namespace detail
-
 /// pair(j, lane, Q) for every j in [jb, je), in blocks of pair_lanes (see above).
 template <class F, int L = pair_lanes>
 __attribute__((always_inline)) inline void for_each_in(int jb, int je, F&& pair) {
   static_assert(L == rsqrt_lanes, "rsqrt_start computes pair_lanes starts");
   int j0 = jb;
-  for (; j0 + L <= je; j0 += L) detail::half_block<L, true>(j0, L, pair);
-  if (j0 < je) detail::half_block<L, false>(j0, je - j0, pair);
+  for (; j0 + L <= je; j0 += L) detail::lane_block<L, true>(j0, L, pair);
+  if (j0 < je) detail::lane_block<L, false>(j0, je - j0, pair);
 }
 
 /// The tiles of a half pass: `count` (even, >= 2) tiles of `size` particles (a multiple of 8;

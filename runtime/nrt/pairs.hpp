@@ -113,6 +113,10 @@ class LaneCollect {
   }
   template <class A, class T>
   void add(A&, const T&) {}
+  template <class H, class T>
+  void add_at(H&, int, const T&) {}
+  template <class H, class T>
+  void sub_at(H&, int, const T&) {}
 
  private:
   RsqrtBlock& b_;
@@ -120,7 +124,8 @@ class LaneCollect {
   int k_ = 0;
 };
 
-/// The second call: each Q.qpow refines its start (nrt::rsqrt_pow); Q.add adds into the lane.
+/// The second call: each Q.qpow refines its start (nrt::rsqrt_pow); Q.add adds into the lane;
+/// in a half pass (nrt/half_pairs.hpp) Q.add_at / Q.sub_at give +t / -t to j's entry of a HalfSum.
 class LaneUse {
  public:
   LaneUse(const RsqrtBlock& b, int lane) : b_(b), l_(lane) {}
@@ -132,6 +137,14 @@ class LaneUse {
   __attribute__((always_inline)) void add(A& acc, const T& t) {
     lane_add(acc, l_, t);
   }
+  template <class H, class T>
+  __attribute__((always_inline)) void add_at(H& h, int j, const T& t) {
+    for (int k = 0; k < H::components; ++k) h.component_array(k)[j] += component(t, k);
+  }
+  template <class H, class T>
+  __attribute__((always_inline)) void sub_at(H& h, int j, const T& t) {
+    for (int k = 0; k < H::components; ++k) h.component_array(k)[j] -= component(t, k);
+  }
 
  private:
   const RsqrtBlock& b_;
@@ -141,38 +154,35 @@ class LaneUse {
 
 namespace detail {
 
-/// One block [j0, j0 + m) of lanes 0..m-1 for a pair callable of (j, lane, Q); unused lanes
-/// and slots start from 1.0.
+/// pair(j0 + l, l, q) with a Q q(b, l) per lane l: every lane of a full block under `omp simd`,
+/// else the first m.
+template <class Q, int L, bool Full, class F>
+__attribute__((always_inline)) inline void lane_calls(RsqrtBlock& b, int j0, int m, F& pair) {
+  if constexpr (Full) {
+#pragma omp simd
+    for (int l = 0; l < L; ++l) {
+      Q q(b, l);
+      pair(j0 + l, l, q);
+    }
+  } else {
+    for (int l = 0; l < m; ++l) {
+      Q q(b, l);
+      pair(j0 + l, l, q);
+    }
+  }
+}
+
+/// One block [j0, j0 + m) of lanes 0..m-1 for a pair callable of (j, lane, Q): the LaneCollect
+/// call gathers the x of its x^-(k+1/2), the LaneUse call computes with their rsqrt starts;
+/// unused lanes and slots start from 1.0.
 template <int L, bool Full, class F>
 __attribute__((always_inline)) inline void lane_block(int j0, int m, F& pair) {
   RsqrtBlock b;
   for (int k = 0; k < RsqrtBlock::slots; ++k)
     for (int l = 0; l < L; ++l) b.x[k][l] = 1.0;
-  if constexpr (Full) {
-#pragma omp simd
-    for (int l = 0; l < L; ++l) {
-      LaneCollect q(b, l);
-      pair(j0 + l, l, q);
-    }
-  } else {
-    for (int l = 0; l < m; ++l) {
-      LaneCollect q(b, l);
-      pair(j0 + l, l, q);
-    }
-  }
+  lane_calls<LaneCollect, L, Full>(b, j0, m, pair);
   for (int k = 0; k < RsqrtBlock::slots; ++k) rsqrt_start(b.x[k], b.y[k]);
-  if constexpr (Full) {
-#pragma omp simd
-    for (int l = 0; l < L; ++l) {
-      LaneUse q(b, l);
-      pair(j0 + l, l, q);
-    }
-  } else {
-    for (int l = 0; l < m; ++l) {
-      LaneUse q(b, l);
-      pair(j0 + l, l, q);
-    }
-  }
+  lane_calls<LaneUse, L, Full>(b, j0, m, pair);
 }
 
 }  // namespace detail

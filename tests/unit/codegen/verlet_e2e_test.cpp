@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "case_run.hpp"
 #include "nrt/io.hpp"
 
 namespace {
@@ -22,26 +23,12 @@ namespace fs = std::filesystem;
 
 const std::string work = VERLET_WORK;
 
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-/// Runs `cmd` in the work directory; returns the exit code, stderr in `err`.
+using naut::test::slurp;
 int run(const std::string& cmd, std::string* err = nullptr) {
-  const std::string full = "cd '" + work + "' && " + cmd + " 2>'" + work + "/.err'";
-  const int status = std::system(full.c_str());
-  if (err) *err = slurp(work + "/.err");
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return naut::test::run_in(work, cmd, err);
 }
-
 nrt::io::Snapshot read(const std::string& path) {
-  auto got = nrt::io::read_snapshot(work + "/" + path);
-  if (auto* e = std::get_if<nrt::io::Error>(&got)) ADD_FAILURE() << e->message;
-  return std::get_if<nrt::io::Snapshot>(&got) ? std::get<nrt::io::Snapshot>(got)
-                                              : nrt::io::Snapshot{};
+  return naut::test::read_in(work, path);
 }
 
 class VerletE2E : public ::testing::Test {
