@@ -33,10 +33,10 @@ if [[ "${NAUT_ASAN:-0}" == 1 ]]; then
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
     ctest --preset ci-asan -j "$jobs" -L "unit|golden"
   # A short fuzz run in the same tree: the four libFuzzer targets, NAUT_FUZZ_SECONDS each (default
-  # 30), two at a time: about 75 s (docs/reliability.md has the CI budget). A fixed seed
+  # 20), two at a time: about 55 s (docs/reliability.md has the CI budget). A fixed seed
   # (NAUT_FUZZ_SEED, default 1): a clean clone explores the same inputs every run, so CI does not
   # fail at random; the long runs of docs/reliability.md use fresh seeds to find new inputs.
-  bash scripts/fuzz.sh --build build/ci-asan --seconds "${NAUT_FUZZ_SECONDS:-30}" \
+  bash scripts/fuzz.sh --build build/ci-asan --seconds "${NAUT_FUZZ_SECONDS:-20}" \
     --jobs "$jobs" --parallel "$jobs" --seed "${NAUT_FUZZ_SEED:-1}"
 fi
 

@@ -1,4 +1,21 @@
 # Test suites, each with a CTest label: unit, golden, e2e, slow (see README "Tests").
+
+# GCC: one precompiled gtest + gmock header for every naut_gtest target (~1.3 s of each of ~80
+# test files' compile otherwise). All of them compile with OpenMP, as the header's own target
+# does, because GCC refuses the header when _OPENMP differs (CMake passes -Winvalid-pch, so any
+# mismatch is a warning: an error in the -Werror ci tree). clang, stricter about flags, does
+# without (the ASan tree).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # An executable, so that its flags (-fPIE) are the tests' own.
+  add_executable(naut_gtest_pch gtest_pch.cpp)
+  target_link_libraries(naut_gtest_pch PRIVATE GTest::gtest_main GTest::gmock OpenMP::OpenMP_CXX)
+  target_compile_definitions(naut_gtest_pch PRIVATE
+    NAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NAUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    NAUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  target_precompile_headers(naut_gtest_pch PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
+  naut_warnings(naut_gtest_pch)
+endif()
+
 # naut_gtest(NAME LABEL SOURCES... DEPS ...)
 function(naut_gtest name label)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PROPERTIES" ${ARGN})
@@ -8,6 +25,15 @@ function(naut_gtest name label)
     NAUT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" NAUT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     NAUT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   naut_warnings(${name})
+  if(TARGET naut_gtest_pch)  # -fopenmp for all: the header checks _OPENMP
+    target_link_libraries(${name} PRIVATE OpenMP::OpenMP_CXX)
+    target_precompile_headers(${name} REUSE_FROM naut_gtest_pch)
+    # Through the precompiled header GCC 12 reports libstdc++'s std::string internals inlined
+    # into a test as -Warray-bounds (the false positives of cmake/NautWarnings.cmake).
+    if(CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+      target_compile_options(${name} PRIVATE -Wno-array-bounds)
+    endif()
+  endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${ARG_PROPERTIES}
                        DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit" OR label STREQUAL "golden")

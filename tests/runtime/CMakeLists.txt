@@ -42,7 +42,9 @@ add_dependencies(test_rt_e2e hand_case hand_case_par hand_freefall hand_ghosts)
 # The shared pair list and the all-pairs lanes (nrt/pair_list.hpp, nrt/pairs.hpp, nrt/rsqrt.hpp).
 naut_gtest(test_rt_pairs unit SOURCES pairs_test.cpp verlet_test.cpp rsqrt_test.cpp DEPS nrt)
 # For this CPU, as generated code is: on AVX-512 the vrsqrt14pd path, elsewhere its fallback.
-set_source_files_properties(rsqrt_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native")
+set_source_files_properties(rsqrt_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native"
+                            SKIP_PRECOMPILE_HEADERS ON)  # the header is built without it
 # Each pair once (nrt/half_pairs.hpp): the schedule, 1 vs 2 threads, the signs at j.
 naut_gtest(test_rt_half unit SOURCES half_pairs_test.cpp DEPS nrt)
-set_source_files_properties(half_pairs_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native")
+set_source_files_properties(half_pairs_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native"
+                            SKIP_PRECOMPILE_HEADERS ON)
