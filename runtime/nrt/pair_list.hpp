@@ -152,8 +152,9 @@ class PairList {
     return true;
   }
 
-  /// The candidates of i written into out[0, room) (branch-free; a candidate past the room
-  /// goes to a dummy). Returns their number (> room: overflowed).
+  /// The candidates of i written into out[0, room) (branch-free: every candidate is stored at
+  /// the cursor, which only a kept one advances; past the room they go to a dummy). Returns
+  /// their number (> room: overflowed).
   template <class NB, class V>
   static int fill_bounded(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
                           int room) {
@@ -164,12 +165,19 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        const bool keep = dot(d, d) < reach2 && (self || j != i);
-        *(keep && c < room ? out + c : &dummy) = j;
-        c += keep ? 1 : 0;
+        *(c < room ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
+        c += keep_pair(d, reach2, self, j, i);
       }
     }
     return c;
+  }
+
+  /// 1 when j is a candidate of i: |d|^2 < reach2, and j != i unless `self`. Bitwise, so that
+  /// GCC emits no branch on the distance (a mispredicted one per ~6 candidates cost 80 % of a
+  /// Lennard-Jones step, bench/README.md).
+  template <class V>
+  static int keep_pair(const V& d, double reach2, bool self, int j, int i) {
+    return static_cast<int>(dot(d, d) < reach2) & static_cast<int>(self | (j != i));
   }
 
   /// v.size() == size; when that needs more capacity, the old contents (never needed: every
@@ -192,15 +200,15 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        c += dot(d, d) < reach2 && (self || j != i) ? 1 : 0;
+        c += keep_pair(d, reach2, self, j, i);
       }
     }
     return c;
   }
 
-  /// Writes the `count` candidates of i into out[0, count) without a branch on the distance (a
-  /// rejected candidate is written to a dummy; the cursor advances only for the kept ones); the
-  /// cells after the one holding the last candidate are not scanned.
+  /// Writes the `count` candidates of i into out[0, count) without a branch on the distance
+  /// (every candidate is stored at the cursor, which only a kept one advances; once all are
+  /// found, to a dummy); the cells after the one holding the last candidate are not scanned.
   template <class NB, class V>
   static void fill_packed(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
                           int count) {
@@ -211,9 +219,8 @@ class PairList {
       const int cell = ci + nb.stencil(o);
       for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
         const V d = r[j] - ri;
-        const bool keep = dot(d, d) < reach2 && (self || j != i);
-        *(keep && c < count ? out + c : &dummy) = j;
-        c += keep ? 1 : 0;
+        *(c < count ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
+        c += keep_pair(d, reach2, self, j, i);
       }
     }
   }
