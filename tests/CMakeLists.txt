@@ -16,9 +16,10 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   naut_warnings(naut_gtest_pch)
 endif()
 
-# naut_gtest(NAME LABEL SOURCES... DEPS ...)
+# naut_gtest(NAME LABEL SOURCES... DEPS ... [PREFIX P]): PREFIX names the tests P<Suite>.<Test>
+# (for a second build of the same test files).
 function(naut_gtest name label)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;DEPS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE
@@ -35,7 +36,7 @@ function(naut_gtest name label)
     endif()
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} ${ARG_PROPERTIES}
-                       DISCOVERY_TIMEOUT 60)
+                       TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit" OR label STREQUAL "golden")
     add_dependencies(naut_sanitized ${name})
   endif()

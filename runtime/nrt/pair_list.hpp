@@ -22,6 +22,7 @@
 #include <cstring>
 #include <vector>
 
+#include "nrt/pair_list_simd.hpp"
 #include "nrt/tensor.hpp"
 
 namespace nrt {
@@ -163,7 +164,19 @@ class PairList {
     int c = 0, dummy = 0;
     for (int o = 0; o < nb.stencil_size(); ++o) {
       const int cell = ci + nb.stencil(o);
-      for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
+      int j = nb.cell_begin(cell);
+      const int e = nb.cell_end(cell);
+#ifdef NRT_PAIR_LIST_SIMD
+      if constexpr (list_simd::enabled<V>) {
+        for (; j + 8 <= e; j += 8) {
+          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i);
+          const int k = __builtin_popcount(m);
+          if (c + k <= room) list_simd::store8(out + c, m, j);
+          c += k;
+        }
+      }
+#endif
+      for (; j < e; ++j) {
         const V d = r[j] - ri;
         *(c < room ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
         c += keep_pair(d, reach2, self, j, i);
@@ -177,7 +190,7 @@ class PairList {
   /// Lennard-Jones step, bench/README.md).
   template <class V>
   static int keep_pair(const V& d, double reach2, bool self, int j, int i) {
-    return static_cast<int>(dot(d, d) < reach2) & static_cast<int>(self | (j != i));
+    return static_cast<int>(list_simd::norm2(d) < reach2) & static_cast<int>(self | (j != i));
   }
 
   /// v.size() == size; when that needs more capacity, the old contents (never needed: every
@@ -198,7 +211,15 @@ class PairList {
     int c = 0;
     for (int o = 0; o < nb.stencil_size(); ++o) {
       const int cell = ci + nb.stencil(o);
-      for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
+      int j = nb.cell_begin(cell);
+      const int e = nb.cell_end(cell);
+#ifdef NRT_PAIR_LIST_SIMD
+      if constexpr (list_simd::enabled<V>) {
+        for (; j + 8 <= e; j += 8)
+          c += __builtin_popcount(list_simd::keep8(r, j, ri, reach2, self, i));
+      }
+#endif
+      for (; j < e; ++j) {
         const V d = r[j] - ri;
         c += keep_pair(d, reach2, self, j, i);
       }
@@ -217,7 +238,19 @@ class PairList {
     int c = 0, dummy = 0;
     for (int o = 0; o < nb.stencil_size() && c < count; ++o) {  // done once all are found
       const int cell = ci + nb.stencil(o);
-      for (int j = nb.cell_begin(cell), e = nb.cell_end(cell); j < e; ++j) {
+      int j = nb.cell_begin(cell);
+      const int e = nb.cell_end(cell);
+#ifdef NRT_PAIR_LIST_SIMD
+      if constexpr (list_simd::enabled<V>) {
+        for (; j + 8 <= e; j += 8) {
+          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i);
+          const int k = __builtin_popcount(m);
+          if (c + k <= count) list_simd::store8(out + c, m, j);
+          c += k;
+        }
+      }
+#endif
+      for (; j < e; ++j) {
         const V d = r[j] - ri;
         *(c < count ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
         c += keep_pair(d, reach2, self, j, i);

@@ -44,6 +44,12 @@ naut_gtest(test_rt_pairs unit SOURCES pairs_test.cpp verlet_test.cpp rsqrt_test.
 # For this CPU, as generated code is: on AVX-512 the vrsqrt14pd path, elsewhere its fallback.
 set_source_files_properties(rsqrt_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native"
                             SKIP_PRECOMPILE_HEADERS ON)  # the header is built without it
+# The pair-list build's AVX-512 distance test (nrt/pair_list_simd.hpp), and the PairList tests
+# again through it: built for this CPU, as generated code is (without AVX-512 both are scalar).
+naut_gtest(test_rt_pairs_native unit SOURCES pair_list_simd_test.cpp pairs_test.cpp DEPS nrt
+  PREFIX native.)
+set_target_properties(test_rt_pairs_native PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
+target_compile_options(test_rt_pairs_native PRIVATE -march=native)
 # Each pair once (nrt/half_pairs.hpp): the schedule, 1 vs 2 threads, the signs at j.
 naut_gtest(test_rt_half unit SOURCES half_pairs_test.cpp DEPS nrt)
 set_source_files_properties(half_pairs_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native"
