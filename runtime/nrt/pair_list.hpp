@@ -168,8 +168,8 @@ class PairList {
       const int e = nb.cell_end(cell);
 #ifdef NRT_PAIR_LIST_SIMD
       if constexpr (list_simd::enabled<V>) {
-        for (; j + 8 <= e; j += 8) {
-          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i);
+        for (; j < e; j += 8) {  // the cell's last block masked: no scalar rest
+          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i, std::min(8, e - j));
           const int k = __builtin_popcount(m);
           if (c + k <= room) list_simd::store8(out + c, m, j);
           c += k;
@@ -215,8 +215,8 @@ class PairList {
       const int e = nb.cell_end(cell);
 #ifdef NRT_PAIR_LIST_SIMD
       if constexpr (list_simd::enabled<V>) {
-        for (; j + 8 <= e; j += 8)
-          c += __builtin_popcount(list_simd::keep8(r, j, ri, reach2, self, i));
+        for (; j < e; j += 8)
+          c += __builtin_popcount(list_simd::keep8(r, j, ri, reach2, self, i, std::min(8, e - j)));
       }
 #endif
       for (; j < e; ++j) {
@@ -242,8 +242,8 @@ class PairList {
       const int e = nb.cell_end(cell);
 #ifdef NRT_PAIR_LIST_SIMD
       if constexpr (list_simd::enabled<V>) {
-        for (; j + 8 <= e; j += 8) {
-          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i);
+        for (; j < e; j += 8) {
+          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i, std::min(8, e - j));
           const int k = __builtin_popcount(m);
           if (c + k <= count) list_simd::store8(out + c, m, j);
           c += k;

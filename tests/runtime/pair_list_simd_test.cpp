@@ -1,7 +1,7 @@
 // nrt/pair_list_simd.hpp, built for this CPU (-march=native) as generated code is: the eight-wide
-// distance test keeps exactly the candidates the scalar test keeps, in 1, 2 and 3-D, and the
-// kept indices are stored in order. The PairList tests of pairs_test.cpp also run through it
-// (test_rt_pairs_native).
+// distance test keeps exactly the candidates the scalar test keeps, in 1, 2 and 3-D, for full
+// and partial (a cell's last) blocks, and the kept indices are stored in order. The PairList tests
+// of pairs_test.cpp also run through it (test_rt_pairs_native).
 #include <gtest/gtest.h>
 
 #include <random>
@@ -24,13 +24,15 @@ void expect_keep8_is_the_scalar_test(unsigned seed) {
     const int j = static_cast<int>(gen() % 56);
     const int i = trial % 3 == 0 ? j + static_cast<int>(gen() % 8) : static_cast<int>(gen() % 64);
     const bool self = trial % 2 == 0;
+    const int count = trial % 4 == 0 ? 1 + static_cast<int>(gen() % 8) : 8;  // a cell's last block
     // A reach through one of the eight candidates exactly: the boundary case.
-    const double reach2 = trial % 5 == 0 ? nrt::list_simd::norm2(r[j + trial % 8] - r[i])
+    const double reach2 = trial % 5 == 0 ? nrt::list_simd::norm2(r[j + trial % count] - r[i])
                                          : 0.1 + 2.0 * (u(gen) + 1.0);
-    const unsigned m = nrt::list_simd::keep8(r.data(), j, r[i], reach2, self, i);
+    const unsigned m = nrt::list_simd::keep8(r.data(), j, r[i], reach2, self, i, count);
     std::vector<int> expect;
     for (int k = 0; k < 8; ++k) {
-      const bool keep = nrt::list_simd::norm2(r[j + k] - r[i]) < reach2 && (self || j + k != i);
+      const bool keep =
+          k < count && nrt::list_simd::norm2(r[j + k] - r[i]) < reach2 && (self || j + k != i);
       EXPECT_EQ((m >> k) & 1u, keep ? 1u : 0u) << "D " << D << " j " << j << " k " << k;
       if (keep) expect.push_back(j + k);
       ++checked;
