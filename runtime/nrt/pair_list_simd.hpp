@@ -1,12 +1,12 @@
 #pragma once
-/// The distance test of the pair-list build (nrt/pair_list.hpp) for eight consecutive
+/// The distance test of the pair-list build (nrt/pair_list.hpp) for up to eight consecutive
 /// candidates at once, with AVX-512 (generated code is built with -march=native).
 ///
 /// Needs: positions as nrt::Vec<D> (D doubles each, no padding), candidates j .. j + count - 1
 /// (count <= 8) in one cell's contiguous range.
 /// Guarantees: keep8 returns the bit mask of the candidates the scalar test keeps
-/// (|r_j - r_i|^2 < reach2, and j != i unless `self`), computing |d|^2 in the scalar order
-/// (x² first, then + y², + z², each a fused multiply-add, as norm2 for the rest of a cell);
+/// (|r_j - r_i|^2 < reach2, and j != i unless `self`), computing |d|^2 as norm2 does (x²
+/// first, then + y², + z², each a fused multiply-add);
 /// store8 writes the kept indices, in order, to out[0, popcount). Without AVX-512, or for
 /// another position type, `enabled<V>` is false and the build stays scalar.
 #include <cmath>
@@ -88,9 +88,8 @@ template <class V>
 inline constexpr bool enabled = false;
 #endif
 
-/// |d|^2 as the build's scalar test computes it: with the vector test, in its order (fused, so
-/// that a candidate's fate does not depend on whether it fell in a block of eight or the rest
-/// of its cell); otherwise as nrt::dot.
+/// |d|^2 as the build's scalar test computes it: where the vector test exists, in its order
+/// (fused: the two agree on every candidate, tested); otherwise as nrt::dot.
 template <class V>
 inline double norm2(const V& d) {
   if constexpr (enabled<V>) {
