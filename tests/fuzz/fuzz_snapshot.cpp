@@ -31,6 +31,7 @@
 #endif
 #ifdef NAUT_FUZZ_ASAN
 #include <sanitizer/asan_interface.h>
+#include <signal.h>  // sigprocmask
 #include <unistd.h>
 
 #include <csignal>
@@ -56,6 +57,12 @@ pid_t harness_pid = 0;
 void on_asan_report(const char* report) {
   if (getpid() == harness_pid || !naut::fuzz::all_stacks_in_libhdf5(report)) return;
   std::signal(SIGSEGV, SIG_DFL);
+  // A report of a SEGV comes from ASan's SIGSEGV handler, which runs with SIGSEGV blocked: a
+  // raise would stay pending and ASan would abort instead (a finding: seen 2026-12-25).
+  sigset_t segv;
+  sigemptyset(&segv);
+  sigaddset(&segv, SIGSEGV);
+  sigprocmask(SIG_UNBLOCK, &segv, nullptr);
   std::raise(SIGSEGV);
 }
 #endif

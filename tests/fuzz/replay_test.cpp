@@ -156,6 +156,66 @@ TEST(FuzzAsanReport, LibraryWritingOurBufferIsOurs) {
   EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(report));
 }
 
+// The SEGV report of regressions/snapshot/hdf5-attr-memcpy-segv.bin (found 2026-12-25): libhdf5
+// memcpys from a wild pointer, so the first frame is glibc's memcpy (trimmed).
+constexpr const char* segv_in_memcpy =
+    "==4363==ERROR: AddressSanitizer: SEGV on unknown address 0x616000010430 (pc 0x7f934eb888a2 "
+    "bp 0x7ffc638549e0 sp 0x7ffc63854198 T0)\n"
+    "==4363==The signal is caused by a READ memory access.\n"
+    "    #0 0x7f934eb888a2 in __memcpy_avx512_unaligned_erms string/../sysdeps/x86_64/multiarch/"
+    "memmove-vec-unaligned-erms.S:372\n"
+    "    #1 0x5591a2aa72a7 in __interceptor_memcpy (/w/build/ci-asan/bin/fuzz_snapshot+0xc92a7)\n"
+    "    #2 0x7f934d0f0f18  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x190f18)\n"
+    "    #3 0x7f934d114ca4 in H5O__msg_iterate_real "
+    "(/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x1b4ca4)\n"
+    "    #9 0x7f934d37a339 in read_attributes /w/runtime/src/io_hdf5.cpp:200:3\n"
+    "AddressSanitizer can not provide additional info.\n";
+
+TEST(FuzzAsanReport, LibraryMemcpyFromAWildPointerIsTheLibrarys) {
+  EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(segv_in_memcpy));
+  // The same glibc frame called from our code is ours.
+  std::string ours = segv_in_memcpy;
+  const std::string caller = "    #1 0x5591a2aa72a7 in __interceptor_memcpy";
+  ours.insert(ours.find(caller),
+              "    #1 0x5639 in nrt::io::read_dataset(long, char const*) /w/runtime/src/"
+              "io_hdf5.cpp:120:9\n");
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(ours));
+}
+
+// regressions/snapshot/hdf5-attr-memcpy-segv-2.bin replayed by this test: libhdf5 reads past its
+// own buffer into the redzone beside a chunk this process had freed (trimmed).
+constexpr const char* overflow_beside_freed_chunk =
+    "==5544==ERROR: AddressSanitizer: heap-buffer-overflow on address 0x616000007da8 at pc 0x5556 "
+    "bp 0x7fff sp 0x7fff\n"
+    "READ of size 4 at 0x616000007da8 thread T0\n"
+    "    #0 0x5556571c6213 in __interceptor_memcpy (/w/bin/test_fuzz_regressions+0x308213)\n"
+    "    #1 0x7f50f1590f18  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x190f18)\n"
+    "    #8 0x7f50f257a339 in read_attributes /w/runtime/src/io_hdf5.cpp:200:3\n"
+    "\n"
+    "0x616000007da8 is located 40 bytes to the right of 576-byte region [0x6160000079,0x61600)\n"
+    "freed by thread T0 here:\n"
+    "    #0 0x55565726a43d in operator delete(void*) (/w/bin/test_fuzz_regressions+0x3ac43d)\n"
+    "    #1 0x7f50f4136240 in std::__cxx11::basic_stringbuf<char>::overflow(int) "
+    "(/lib/x86_64-linux-gnu/libstdc++.so.6+0x136240)\n"
+    "\n"
+    "previously allocated by thread T0 here:\n"
+    "    #0 0x555657269bdd in operator new(unsigned long) (/w/bin/test_fuzz_regressions+0x3abbdd)\n"
+    "    #1 0x55565726d9c4 in allocate /usr/include/c++/12/bits/new_allocator.h:137:27\n";
+
+TEST(FuzzAsanReport, OverflowBesideAFreedChunkIsTheAccessors) {
+  EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(overflow_beside_freed_chunk));
+  // A use of the freed chunk itself keeps its stacks: ours.
+  std::string uaf = overflow_beside_freed_chunk;
+  const std::string kind = "heap-buffer-overflow";
+  uaf.replace(uaf.find(kind), kind.size(), "heap-use-after-free");
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(uaf));
+  // A live chunk of ours beside the address stays ours (libhdf5 may have overrun it).
+  std::string live = overflow_beside_freed_chunk;
+  const std::string freed = "freed by thread T0 here:";
+  live.replace(live.find(freed), freed.size(), "allocated by thread T0 here:");
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(live));
+}
+
 TEST(FuzzAsanReport, FaultInOurCodeIsOurs) {
   EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(
       "READ of size 8 at 0x6 thread T0\n"
