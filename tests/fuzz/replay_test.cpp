@@ -216,6 +216,35 @@ TEST(FuzzAsanReport, OverflowBesideAFreedChunkIsTheAccessors) {
   EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(live));
 }
 
+// The child's report of regressions/snapshot/hdf5-attr-memcpy-segv.bin when fuzz_snapshot
+// loaded its corpus (trimmed): the wild read landed inside a string libFuzzer had freed.
+constexpr const char* use_of_memory_libfuzzer_freed =
+    "==9674==ERROR: AddressSanitizer: heap-use-after-free on address 0x616000079430 at pc 0x5562\n"
+    "    #0 0x5562c02c7133 in __interceptor_memcpy (/w/bin/fuzz_snapshot+0xc9133)\n"
+    "    #1 0x7fd7eed90f18  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x190f18)\n"
+    "    #8 0x7fd7efd7a339 in read_attributes /w/runtime/src/io_hdf5.cpp:200:3\n"
+    "\n"
+    "0x616000079430 is located 432 bytes inside of 513-byte region [0x6160000792,0x6160000794)\n"
+    "freed by thread T0 here:\n"
+    "    #0 0x5562c036b33d in operator delete(void*) (/w/bin/fuzz_snapshot+0x16d33d)\n"
+    "    #1 0x5562c02a7f54 in fuzzer::Sha1ToString[abi:cxx11](unsigned char const*) "
+    "(/w/bin/fuzz_snapshot+0xa9f54)\n"
+    "\n"
+    "previously allocated by thread T0 here:\n"
+    "    #0 0x5562c036aadd in operator new(unsigned long) (/w/bin/fuzz_snapshot+0x16cadd)\n"
+    "    #1 0x5562c0371d94 in allocate /usr/include/c++/12/bits/new_allocator.h:137:27\n"
+    "    #5 0x7fd7f1940244 in std::__cxx11::basic_string<char>::reserve(unsigned long) "
+    "(/lib/x86_64-linux-gnu/libstdc++.so.6+0x1)\n";
+
+TEST(FuzzAsanReport, LibraryReadingMemoryOfTheHarnessIsTheLibrarys) {
+  EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(use_of_memory_libfuzzer_freed));
+  // Memory our reader freed stays a finding.
+  std::string ours = use_of_memory_libfuzzer_freed;
+  const std::string harness = "fuzzer::Sha1ToString[abi:cxx11](unsigned char const*)";
+  ours.replace(ours.find(harness), harness.size(), "nrt::io::read_dataset(long, char const*)");
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(ours));
+}
+
 TEST(FuzzAsanReport, FaultInOurCodeIsOurs) {
   EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(
       "READ of size 8 at 0x6 thread T0\n"
