@@ -153,34 +153,42 @@ class PairList {
     return true;
   }
 
-  /// The candidates of i written into out[0, room) (branch-free: every candidate is stored at
-  /// the cursor, which only a kept one advances; past the room they go to a dummy). Returns
-  /// their number (> room: overflowed).
+  /// The candidates of i written into out[0, room) (scan_cell, cell by cell). Returns their
+  /// number (> room: overflowed).
   template <class NB, class V>
   static int fill_bounded(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
                           int room) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
-    int c = 0, dummy = 0;
+    int c = 0;
     for (int o = 0; o < nb.stencil_size(); ++o) {
       const int cell = ci + nb.stencil(o);
-      int j = nb.cell_begin(cell);
-      const int e = nb.cell_end(cell);
+      c = scan_cell(r, ri, i, reach2, self, nb.cell_begin(cell), nb.cell_end(cell), out, c, room);
+    }
+    return c;
+  }
+
+  /// The candidates of i among one cell's entries [j, e), written from out[c] on while they fit
+  /// in out[0, room) (branch-free: every candidate is stored at the cursor, which only a kept
+  /// one advances; past the room they go to a dummy, or are only counted). Returns the cursor.
+  template <class V>
+  static int scan_cell(const V* r, const V& ri, int i, double reach2, bool self, int j, int e,
+                       int* out, int c, int room) {
 #ifdef NRT_PAIR_LIST_SIMD
-      if constexpr (list_simd::enabled<V>) {
-        for (; j < e; j += 8) {  // the cell's last block masked: no scalar rest
-          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i, std::min(8, e - j));
-          const int k = __builtin_popcount(m);
-          if (c + k <= room) list_simd::store8(out + c, m, j);
-          c += k;
-        }
+    if constexpr (list_simd::enabled<V>) {
+      for (; j < e; j += 8) {  // the cell's last block masked: no scalar rest
+        const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i, std::min(8, e - j));
+        const int k = __builtin_popcount(m);
+        if (c + k <= room) list_simd::store8(out + c, m, j);
+        c += k;
       }
+    }
 #endif
-      for (; j < e; ++j) {
-        const V d = r[j] - ri;
-        *(c < room ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
-        c += keep_pair(d, reach2, self, j, i);
-      }
+    int dummy = 0;
+    for (; j < e; ++j) {
+      const V d = r[j] - ri;
+      *(c < room ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
+      c += keep_pair(d, reach2, self, j, i);
     }
     return c;
   }
@@ -227,34 +235,17 @@ class PairList {
     return c;
   }
 
-  /// Writes the `count` candidates of i into out[0, count) without a branch on the distance
-  /// (every candidate is stored at the cursor, which only a kept one advances; once all are
-  /// found, to a dummy); the cells after the one holding the last candidate are not scanned.
+  /// Writes the `count` candidates of i into out[0, count) (scan_cell, cell by cell); the cells
+  /// after the one holding the last candidate are not scanned.
   template <class NB, class V>
   static void fill_packed(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
                           int count) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
-    int c = 0, dummy = 0;
+    int c = 0;
     for (int o = 0; o < nb.stencil_size() && c < count; ++o) {  // done once all are found
       const int cell = ci + nb.stencil(o);
-      int j = nb.cell_begin(cell);
-      const int e = nb.cell_end(cell);
-#ifdef NRT_PAIR_LIST_SIMD
-      if constexpr (list_simd::enabled<V>) {
-        for (; j < e; j += 8) {
-          const unsigned m = list_simd::keep8(r, j, ri, reach2, self, i, std::min(8, e - j));
-          const int k = __builtin_popcount(m);
-          if (c + k <= count) list_simd::store8(out + c, m, j);
-          c += k;
-        }
-      }
-#endif
-      for (; j < e; ++j) {
-        const V d = r[j] - ri;
-        *(c < count ? out + c : &dummy) = j;  // kept or overwritten by the next kept one
-        c += keep_pair(d, reach2, self, j, i);
-      }
+      c = scan_cell(r, ri, i, reach2, self, nb.cell_begin(cell), nb.cell_end(cell), out, c, count);
     }
   }
 
