@@ -5,7 +5,9 @@
 // the library's crash and a clean Error, and so is an ASan report in the child whose every stack
 // starts in libhdf5 (on_asan_report); a child that ended another way (an abort: a sanitizer
 // report in our code or an assert in our reader, or a non-zero exit) is a finding here. The child's
-// stderr is discarded: reproduce with NAUT_FUZZ_H5_DIRECT=1, which reads the .h5 in this process.
+// stderr is discarded: NAUT_FUZZ_CHILD_REPORT=FILE keeps the report of such a child in FILE, and
+// NAUT_FUZZ_H5_DIRECT=1 reads the .h5 in this process (but where a wild read lands depends on
+// the heap, so a replay may not fault the same way).
 // With NAUT_FUZZ_NO_H5=1 every input is read as .vtk (no fork per input: faster).
 // A snapshot that reads must be self-consistent (sizes match n and the dimension).
 #include <cstddef>
@@ -55,7 +57,17 @@ pid_t harness_pid = 0;
 /// reports as "the HDF5 library crashed reading it". Any other report (in our code, or in this
 /// process) stays a finding.
 void on_asan_report(const char* report) {
-  if (getpid() == harness_pid || !naut::fuzz::all_stacks_in_libhdf5(report)) return;
+  if (getpid() == harness_pid) return;
+  if (!naut::fuzz::all_stacks_in_libhdf5(report)) {
+    // A finding: the child's stderr is discarded, so keep its report where asked.
+    if (const char* keep = std::getenv("NAUT_FUZZ_CHILD_REPORT")) {
+      if (std::FILE* f = std::fopen(keep, "w")) {
+        std::fputs(report, f);
+        std::fclose(f);
+      }
+    }
+    return;
+  }
   std::signal(SIGSEGV, SIG_DFL);
   // A report of a SEGV comes from ASan's SIGSEGV handler, which runs with SIGSEGV blocked: a
   // raise would stay pending and ASan would abort instead (a finding: seen 2026-12-25).
