@@ -65,6 +65,18 @@ inline std::vector<Owner> stack_owners(std::string_view report, bool neighbour_o
   return owners;
 }
 
+/// libhdf5 1.10's wild read while it builds an object's compact attribute table
+/// (H5A__compact_build_table under H5Aiterate2, on a corrupted attribute message): that code
+/// copies from the file's object header and is given no buffer of ours, so wherever the read
+/// lands (unmapped, a redzone, memory anyone freed) the fault is the library's. Found by
+/// fuzz_snapshot in sessions 5 and 7 (regressions/snapshot/hdf5-attr-*.bin).
+inline bool known_wild_read(std::string_view report) {
+  const std::size_t end = report.find("\n\n");  // the access stack ends at the first blank line
+  const std::string_view access = report.substr(0, end);
+  return access.find(" in H5A__compact_build_table ") != std::string_view::npos &&
+         access.find(" in H5Aiterate2 ") != std::string_view::npos;
+}
+
 /// True if an ASan report is libhdf5 faulting on memory that is not a buffer our reader passed
 /// it: the access stack starts (past the sanitizer's and the C and C++ libraries' frames) in
 /// libhdf5, and the memory ASan describes was allocated by libhdf5 (every other stack starts
@@ -81,6 +93,7 @@ inline bool all_stacks_in_libhdf5(std::string_view report) {
       report.find("ERROR: AddressSanitizer: heap-buffer-overflow") != std::string_view::npos;
   const std::vector<Owner> owners = stack_owners(report, overflow);
   if (owners.empty() || owners[0] != Owner::hdf5) return false;
+  if (known_wild_read(report)) return true;
   bool all_hdf5 = true;
   for (std::size_t k = 1; k < owners.size(); ++k) {
     if (owners[k] == Owner::harness) return true;

@@ -245,6 +245,32 @@ TEST(FuzzAsanReport, LibraryReadingMemoryOfTheHarnessIsTheLibrarys) {
   EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(ours));
 }
 
+// The same wild read landing inside a buffer our reader had freed (a long run of 2026-12-25,
+// kept by NAUT_FUZZ_CHILD_REPORT; trimmed): the compact attribute-table build is the library's.
+constexpr const char* wild_read_into_memory_we_freed =
+    "==19305==ERROR: AddressSanitizer: heap-use-after-free on address 0x61600002b0e0 at pc 0x555d\n"
+    "    #0 0x555dfc691133 in __interceptor_memcpy (/w/bin/fuzz_snapshot+0xca133)\n"
+    "    #1 0x7f74e4590f18  (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x190f18)\n"
+    "    #2 0x7f74e45b4ca4 in H5O__msg_iterate_real (/lib/x86_64-linux-gnu/libhdf5_serial.so.103)\n"
+    "    #3 0x7f74e4465d2a in H5A__compact_build_table (/lib/x86_64-linux-gnu/libhdf5_serial.so)\n"
+    "    #7 0x7f74e445b12e in H5Aiterate2 (/lib/x86_64-linux-gnu/libhdf5_serial.so.103+0x5b12e)\n"
+    "    #8 0x7f74e491a339 in read_attributes /w/runtime/src/io_hdf5.cpp:200:3\n"
+    "\n"
+    "0x61600002b0e0 is located 352 bytes inside of 532-byte region [0x61600002af,0x61600002b1)\n"
+    "freed by thread T0 here:\n"
+    "    #0 0x555dfc73533d in operator delete(void*) (/w/bin/fuzz_snapshot+0x16e33d)\n"
+    "    #11 0x555dfc76f7ef in nrt::io::detail::read_whole_file(std::string const&) "
+    "/w/runtime/src/io_read.cpp:40:5\n";
+
+TEST(FuzzAsanReport, TheKnownWildReadIsTheLibrarysWhereverItLands) {
+  EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(wild_read_into_memory_we_freed));
+  // Another libhdf5 path into memory our reader freed stays a finding.
+  std::string other = wild_read_into_memory_we_freed;
+  const std::string build = "H5A__compact_build_table";
+  other.replace(other.find(build), build.size(), "H5A__open_common");
+  EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(other));
+}
+
 TEST(FuzzAsanReport, FaultInOurCodeIsOurs) {
   EXPECT_FALSE(naut::fuzz::all_stacks_in_libhdf5(
       "READ of size 8 at 0x6 thread T0\n"
