@@ -99,6 +99,8 @@ default_timeout() {
 fuzz_one() {
   local t=$1
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
+  # fuzz_snapshot keeps here the ASan report of an .h5 child whose fault it calls ours.
+  NAUT_FUZZ_CHILD_REPORT="$build/artifacts/$t/child-report.txt" \
   "$build/bin/fuzz_$t" "$build/corpus/$t" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
     -max_total_time="$seconds" -timeout="$(default_timeout "$t")" -rss_limit_mb=2048 -max_len="${max_len:-$(default_max_len "$t")}" \
     -seed="$seed" $(fuzz_flags "$t") -print_final_stats=1 -artifact_prefix="$build/artifacts/$t/" >"$build/fuzz_$t.log" 2>&1
@@ -133,8 +135,13 @@ for t in $targets; do
     summary="$summary$t: FAILED (exit ${rc_of[$t]}) after ${execs:-?} executions; see $log and $build/artifacts/$t\n"
     echo "fuzz.sh: $t failed; the end of its log:"
     grep -v '^ *#[0-9]* 0x[0-9a-f]* in fuzzer::' "$log" | tail -n 40
+    if [ -f "$build/artifacts/$t/child-report.txt" ]; then
+      echo "fuzz.sh: the .h5 child's ASan report:"
+      grep -E '^==|^ +#[0-9]+ |by thread|is located' "$build/artifacts/$t/child-report.txt" | head -n 80
+    fi
     for a in "$build/artifacts/$t"/*; do
       [ -f "$a" ] || continue
+      [ "$(basename "$a")" = child-report.txt ] && continue
       echo "fuzz.sh: input $(basename "$a") as base64 (base64 -d > input; bin/fuzz_$t input):"
       head -c 16384 "$a" | base64
     done

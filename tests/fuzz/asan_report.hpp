@@ -71,7 +71,12 @@ inline std::vector<Owner> stack_owners(std::string_view report, bool neighbour_o
 /// lands (unmapped, a redzone, memory anyone freed) the fault is the library's. Found by
 /// fuzz_snapshot in sessions 5 and 7 (regressions/snapshot/hdf5-attr-*.bin).
 inline bool known_wild_read(std::string_view report) {
-  const std::size_t end = report.find("\n\n");  // the access stack ends at the first blank line
+  // The access stack follows the ERROR line (the text may start with the process's earlier
+  // warnings) and ends at the first blank line.
+  const std::size_t error = report.find("ERROR: AddressSanitizer");
+  if (error == std::string_view::npos) return false;
+  report = report.substr(error);
+  const std::size_t end = report.find("\n\n");
   const std::string_view access = report.substr(0, end);
   return access.find(" in H5A__compact_build_table ") != std::string_view::npos &&
          access.find(" in H5Aiterate2 ") != std::string_view::npos;

@@ -264,6 +264,19 @@ constexpr const char* wild_read_into_memory_we_freed =
 
 TEST(FuzzAsanReport, TheKnownWildReadIsTheLibrarysWhereverItLands) {
   EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(wild_read_into_memory_we_freed));
+  // As the report callback gets it in CI's run of 2026-12-25: after the process's earlier
+  // warnings and a leak-suppression summary with a blank line.
+  const std::string after_warnings =
+      std::string(
+          "==28708==WARNING: AddressSanitizer failed to allocate 0x100000220 bytes\n"
+          "-----------------------------------------------------\n"
+          "Suppressions used:\n"
+          "      1         56 libhdf5_serial.so\n"
+          "-----------------------------------------------------\n"
+          "\n"
+          "=================================================================\n") +
+      wild_read_into_memory_we_freed;
+  EXPECT_TRUE(naut::fuzz::all_stacks_in_libhdf5(after_warnings));
   // Another libhdf5 path into memory our reader freed stays a finding.
   std::string other = wild_read_into_memory_we_freed;
   const std::string build = "H5A__compact_build_table";
