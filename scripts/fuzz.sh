@@ -99,6 +99,7 @@ default_timeout() {
 fuzz_one() {
   local t=$1
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t"
+  rm -f "$build/artifacts/$t/child-report.txt"  # not an earlier run's
   # fuzz_snapshot keeps here the ASan report of an .h5 child whose fault it calls ours.
   NAUT_FUZZ_CHILD_REPORT="$build/artifacts/$t/child-report.txt" \
   "$build/bin/fuzz_$t" "$build/corpus/$t" "$seeds/$t" "$root/tests/fuzz/regressions/$t" \
