@@ -38,6 +38,10 @@ struct CodegenOptions {
   /// (codegen/half.cpp, nrt/half_pairs.hpp); its tail equations then run in a loop of their own.
   /// Equal to the full loop to rounding, not bit for bit. false: every ordered pair (--no-half).
   bool half = true;
+  /// A neighbour pass computes the costly terms of its pair bodies that read only j (m[j] /
+  /// rho[j]) once per particle into a scratch array before it, not once per pair
+  /// (codegen/invariants.cpp). Bit-identical either way. false: --no-invariants.
+  bool pair_invariants = true;
 };
 
 /// One reason the case cannot run on MPI ranks (nautc --mpi reports each as an error at `range`).

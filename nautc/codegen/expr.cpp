@@ -377,7 +377,7 @@ std::string ExprEmitter::emit_node(const Expr& e, const ExprContext& ctx) const 
   if (const auto* pr = std::get_if<PairRef>(&e.node)) {
     const int s = lower::symbol_of(p_, e);
     if (!lower::is_particle_symbol(p_, s)) return name_ref(s, pr->name, ctx);
-    return particle_value(s, pr->side == Side::j ? "j" : "i", ctx);
+    return particle_value(s, (pr->side == Side::j) != ctx.swap_sides ? "j" : "i", ctx);
   }
   if (const auto* m = std::get_if<Member>(&e.node)) {
     if (lower::is_qualified_name(p_, e)) return name_ref(lower::symbol_of(p_, e), m->member, ctx);

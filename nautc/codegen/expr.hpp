@@ -40,6 +40,8 @@ struct ExprContext {
   /// is `Q.qpow(x, q)`, and `a / x^(k+½)`, `a / sqrt(x)` are `a * Q.qpow(x, q)` (nrt/rsqrt.hpp:
   /// no square root or division per pair; within 2 ulp, not bit-identical to the IEEE path).
   bool lane_rsqrt = false;
+  /// In a pair body: `X[j]` reads at i and `X[i]` at j (the same term seen from the other end).
+  bool swap_sides = false;
 };
 
 class ExprEmitter {

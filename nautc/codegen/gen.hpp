@@ -48,6 +48,8 @@ std::string cell_extreme(const Gen& g, const char* op);
 /// The C++ expression of the largest interaction radius when the case uses a Verlet list (every
 /// neighbour pass has a constant or param radius, r is written, fusion on), else "" (verlet.cpp).
 std::string verlet_reach(const Gen& g);
+/// Writes `verlet()`, the step's nrt::VerletList (an #error under the MPI flavour).
+void emit_verlet_accessor(Gen& g);
 /// Whether the Verlet list must hold j == i: some neighbour pass of the step sums `including
 /// self` (else the list leaves i out of its own candidates: 4 bytes per particle).
 bool verlet_self(const Gen& g);
@@ -60,6 +62,23 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
 void emit_half_pass(Gen& g, const lower::Loop& loop, const std::vector<lower::Parity>& parity);
 /// In the tail loop after emit_half_pass: each sum's value at i, `s<id>` (and its stored copy).
 void emit_half_values(Gen& g, const lower::Loop& loop);
+/// A costly term of a neighbour pass's pair bodies that reads only j's values and globals,
+/// computed once per particle before the pass (invariants.cpp).
+struct PairInvariant {
+  std::string array;  ///< its Scratch member ("td0")
+  std::string type;   ///< double, V or M
+  std::string at_j;   ///< the term as the pair body writes it at j
+  std::string at_i;   ///< the same term at i (the body may read it there too)
+  std::string local;  ///< the pass's pointer to the array ("T0")
+};
+/// The invariants of `loop`: none for plain and all-pairs loops or when
+/// CodegenOptions::pair_invariants is off. The passes share the Scratch arrays (each recomputes
+/// them): `t<d|v|m><k>`, the k-th of its type (double, V, M) in the pass.
+std::vector<PairInvariant> pair_invariants(const Gen& g, const lower::Loop& loop);
+/// Writes the loop computing the invariants over every particle, ghosts included (after the
+/// pass's refreshes), and their `local` pointers; returns the emitter's replacements (both
+/// ends' texts → `local[j]` / `local[i]`) for the pair bodies.
+Cse emit_pair_invariants(Gen& g, const std::vector<PairInvariant>& inv);
 /// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.

@@ -249,6 +249,7 @@ class LoopWriter {
       for (int f : loop_.refresh)
         w.line(fmt::format("s.refresh({}{});", g_.ex.field_array(f),
                            g_.p.symbols[f].antisymmetric ? ", true" : ""));
+      invariants_ = emit_pair_invariants(g_, pair_invariants(g_, loop_));
     }
     w.line("const int n = s.n;");
     if (list_ != ListUse::cells && !verlet_) w.line("auto& L = pair_list();");
@@ -513,10 +514,7 @@ class LoopWriter {
   void sum_body(const lower::PairSum& s, const std::string& cond) {
     Writer& w = g_.w;
     const auto& in = inst(s);
-    ExprContext c;
-    c.where = Where::pair;
-    c.at_j = at_j_;
-    c.lane_rsqrt = split_;
+    const ExprContext c = pair_context();
     g_.line_directive(in.sum ? in.sum->range : SourceRange{});
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
@@ -534,11 +532,19 @@ class LoopWriter {
     return fmt::format("{} += {}", g_.ex.sum_local(s.id), term);
   }
 
-  std::string let_text(const ast::PairInstance::Let& l) const {
+  /// Where a pair body is emitted: lanes in a split all-pairs pass, the ring's block arrays at j,
+  /// this pass's pair invariants (emit_pair_invariants) in place of their terms.
+  ExprContext pair_context() const {
     ExprContext c;
     c.where = Where::pair;
     c.at_j = at_j_;
     c.lane_rsqrt = split_;
+    if (!invariants_.names.empty()) c.cse = &invariants_;
+    return c;
+  }
+
+  std::string let_text(const ast::PairInstance::Let& l) const {
+    const ExprContext c = pair_context();
     const ast::Symbol& sym = g_.p.symbols.at(l.symbol);
     return fmt::format("const {} {} = {};", g_.ex.value_type(sym.type), g_.ex.let(l.symbol),
                        g_.ex.emit_as(*l.value, sym.type, c));
@@ -567,10 +573,7 @@ class LoopWriter {
     w.open(fmt::format("{}{{  // {} (shared lets computed once)",
                        cond.empty() ? "" : "if (" + cond + ") ", names));
     std::set<std::string> done;
-    ExprContext c;
-    c.where = Where::pair;
-    c.at_j = at_j_;
-    c.lane_rsqrt = split_;
+    const ExprContext c = pair_context();
     for (std::size_t m = k; m < end; ++m) {
       const auto& s = *(*active_)[m];
       const auto& in = inst(s);
@@ -668,6 +671,7 @@ class LoopWriter {
   std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
   const std::map<int, std::string>* at_j_ = nullptr;
   const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums
+  mutable Cse invariants_;  ///< this pass's pair invariants: term text -> `T<k>[j]` / `T<k>[i]`
 };
 
 void write_global(Gen& g, const lower::GlobalSet& gs) {
@@ -708,17 +712,7 @@ void write_reduce(Gen& g, const lower::Reduce& r) {
 
 void emit_scratch(Gen& g) {
   if (!verlet_reach(g).empty()) {
-    g.w.blank();
-    g.w.line("// ---- the Verlet pair list: kept across position updates while within its skin");
-    g.w.directive("#if NRT_FLAVOUR_MPI");
-    g.w.directive(
-        "#error \"this source keeps a Verlet list (serial runtime only): write it with nautc "
-        "--mpi\"");
-    g.w.directive("#endif");
-    g.w.open(fmt::format("nrt::VerletList<{}>& verlet() {{", g.p.dimensions));
-    g.w.line(fmt::format("static nrt::VerletList<{}> L;", g.p.dimensions));
-    g.w.line("return L;");
-    g.w.close();
+    emit_verlet_accessor(g);
   } else if (uses_pair_list(g.lp)) {
     g.w.blank();
     g.w.line("// ---- the pair list shared by the neighbour passes between position updates");
@@ -729,12 +723,19 @@ void emit_scratch(Gen& g) {
   }
   if (!g.has_scratch()) return;
   g.w.blank();
-  g.w.line("// ---- the step's scratch arrays: pair sums read after their pass, write buffers");
+  g.w.line(
+      "// ---- the step's scratch arrays: pair sums read after their pass, write buffers, pair");
+  g.w.line("// invariants");
   g.w.open("struct Scratch {");
   std::set<int> buffers;
+  std::set<std::string> invariants;
   for (const auto& st : g.lp.stages) {
     const auto* l = std::get_if<Loop>(&st);
     if (!l) continue;
+    for (const auto& v : pair_invariants(g, *l))
+      if (invariants.insert(v.array).second)
+        g.w.line(fmt::format("std::vector<{}> {};  // a pair invariant, e.g. {}", v.type, v.array,
+                             comment_text(v.at_j)));
     for (const auto& s : l->sums)
       if (s.stored) g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
     for (const auto& a : l->body)

@@ -136,6 +136,20 @@ std::string verlet_reach(const Gen& g) {
   return reach;
 }
 
+void emit_verlet_accessor(Gen& g) {
+  g.w.blank();
+  g.w.line("// ---- the Verlet pair list: kept across position updates while within its skin");
+  g.w.directive("#if NRT_FLAVOUR_MPI");
+  g.w.directive(
+      "#error \"this source keeps a Verlet list (serial runtime only): write it with nautc "
+      "--mpi\"");
+  g.w.directive("#endif");
+  g.w.open(fmt::format("nrt::VerletList<{}>& verlet() {{", g.p.dimensions));
+  g.w.line(fmt::format("static nrt::VerletList<{}> L;", g.p.dimensions));
+  g.w.line("return L;");
+  g.w.close();
+}
+
 bool verlet_self(const Gen& g) {
   for (const auto& st : g.lp.stages) {
     const auto* l = std::get_if<Loop>(&st);

@@ -28,6 +28,7 @@ std::string generate(const FrontEnd& fe, const CompileArgs& a) {
   co.source_name = std::filesystem::path(a.input).filename().string();
   co.line_directives = a.line_directives;
   co.half = a.half;
+  co.pair_invariants = a.invariants;
   co.verlet = !a.build.mpi;  // the Verlet list needs the serial State (nrt/verlet.hpp)
   std::error_code ec;
   const auto dir =

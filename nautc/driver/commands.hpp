@@ -16,6 +16,8 @@ struct CompileArgs {
   std::string emit_project;  ///< --emit-project DIR
   bool fusion = true;
   bool half = true;  ///< all-pairs passes visit each pair once where proved (--no-half: off)
+  bool invariants =
+      true;  ///< per-particle terms of pair bodies once per particle (--no-invariants)
   bool line_directives = true;
   BuildOptions build;
 };

@@ -72,7 +72,8 @@ int run_compile(int argc, char** argv) {
       "  nautc prepare                     precompile the runtime header (faster first builds)\n",
       "nautc"};
   CompileArgs a;
-  bool version = false, no_native = false, no_fusion = false, no_line = false, no_half = false;
+  bool version = false, no_native = false, no_fusion = false, no_line = false, no_half = false,
+       no_invariants = false;
   app.add_option("CASE", a.input, "the .ntl case");
   app.add_option("-o,--output", a.output, "the executable to write (default: the case's name)");
   app.add_option("--emit-cpp", a.emit_cpp, "write the generated C++ to FILE");
@@ -86,6 +87,9 @@ int run_compile(int argc, char** argv) {
   app.add_flag("--no-half", no_half,
                "all-pairs passes (`within all`) visit every ordered pair, even where the sums are "
                "proved (anti)symmetric and each pair could be visited once (Newton's third law)");
+  app.add_flag("--no-invariants", no_invariants,
+               "neighbour passes compute every term per pair, even one that reads only the "
+               "neighbour's values (m[j] / rho[j]) and could be computed once per particle");
   app.add_flag("--no-line", no_line, "no #line directives back to the .ntl source");
   app.add_flag("--mpi", a.build.mpi,
                "build an MPI executable (Open MPI, parallel HDF5; run with mpiexec -n N)");
@@ -104,6 +108,7 @@ int run_compile(int argc, char** argv) {
   a.build.opt_given = app.count("--opt") > 0;
   a.fusion = !no_fusion;
   a.half = !no_half;
+  a.invariants = !no_invariants;
   a.line_directives = !no_line;
   if (a.input.empty()) {
     std::cerr << "nautc: error: no case given\n" << app.help();

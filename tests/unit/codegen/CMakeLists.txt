@@ -19,3 +19,13 @@ target_compile_definitions(test_half_e2e PRIVATE
   HALF_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/half_gravity.ntl"
   HALF_WORK="${CMAKE_CURRENT_BINARY_DIR}/half_work")
 add_dependencies(test_half_e2e nautc nrt)
+
+# Pair invariants end to end (cases/invariants.ntl): over the cells and a Verlet list, with and
+# without --no-invariants, 1 and 2 threads: the same bits. Four builds, about 15 s.
+naut_gtest(test_invariants_e2e e2e SOURCES invariants_e2e_test.cpp DEPS nrt
+  PROPERTIES TIMEOUT 300 RESOURCE_LOCK invariants_work)
+target_compile_definitions(test_invariants_e2e PRIVATE
+  NAUTC_PATH="$<TARGET_FILE:nautc>"
+  INVARIANTS_CASE="${CMAKE_CURRENT_SOURCE_DIR}/cases/invariants.ntl"
+  INVARIANTS_WORK="${CMAKE_CURRENT_BINARY_DIR}/invariants_work")
+add_dependencies(test_invariants_e2e nautc nrt)
