@@ -147,12 +147,12 @@ class LoopWriter {
     if (!half_.empty()) emit_half_pass(g_, loop_, half_);  // half.cpp
     if (!loop_.body.empty())
       w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
-    w.directive(pragma());
-    w.open("for (int i = 0; i < n; ++i) {");
+    open_particles();
     if (!loop_.sums.empty())
       ring_ ? ring_values() : half_.empty() ? sums() : emit_half_values(g_, loop_);
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
     w.close();
+    if (loop_.kind != LoopKind::plain) w.close("});");
     if (list_ == ListUse::build)
       w.line("if (!L.complete()) L.build(nb, P.r.data(), n, list_reach2);  // a particle had more");
     epilogue();
@@ -203,16 +203,21 @@ class LoopWriter {
     return g_.p.pair_instances.at(s.instance);
   }
 
-  /// Pair passes hand out small chunks on demand, so a thread whose core is busy with another
-  /// process does not hold up the others (results cannot differ: every i writes only its own
-  /// entries and `bad` is an OR); plain loops are short and memory-bound: static halves.
-  std::string pragma() const {
-    std::string p = loop_.kind == LoopKind::plain
-                        ? "#pragma omp parallel for schedule(static)"
-                        : "#pragma omp parallel for schedule(dynamic, 32)";
-    if (!loop_.body.empty()) p += " reduction(| : bad)";
-    return p + (loop_.kind == LoopKind::plain ? " if (n > nrt::parallel_min)"
-                                              : " if (n > nrt::parallel_min_pair)");
+  /// Opens the loop over i: static blocks for plain loops (short, memory-bound), nrt::Chunks for
+  /// pair passes (own block first, then help: nrt/parallel.hpp). Results cannot differ: every i
+  /// writes only its own entries and `bad` is an OR.
+  void open_particles() {
+    Writer& w = g_.w;
+    const std::string bad = loop_.body.empty() ? "" : " reduction(| : bad)";
+    if (loop_.kind == LoopKind::plain) {
+      w.directive("#pragma omp parallel for schedule(static)" + bad +
+                  " if (n > nrt::parallel_min)");
+      return w.open("for (int i = 0; i < n; ++i) {");
+    }
+    w.line("nrt::Chunks chunks(n);  // own static block first, then what is left of the others'");
+    w.directive("#pragma omp parallel" + bad + " if (n > nrt::parallel_min_pair)");
+    w.open("chunks.run([&](const int i_begin, const int i_end) {");
+    w.open("for (int i = i_begin; i < i_end; ++i) {");
   }
 
   std::string header() const {

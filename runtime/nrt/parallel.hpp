@@ -1,10 +1,20 @@
 #pragma once
-/// Thresholds below which a particle loop runs serially (an OpenMP fork/join costs microseconds,
-/// and much more on an oversubscribed machine). Generated loops write
-///   #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)        (per particle)
-///   #pragma omp parallel for schedule(dynamic, 32) if (n > nrt::parallel_min_pair)  (pair passes)
+/// How the generated loops share the particles among OpenMP threads.
+///
+/// Thresholds below which a loop runs serially (an OpenMP fork/join costs microseconds, and much
+/// more on an oversubscribed machine). Generated loops write
+///   #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)     (per particle)
+///   nrt::Chunks chunks(n);                                                    (pair passes)
+///   #pragma omp parallel if (n > nrt::parallel_min_pair)
+///   chunks.run([&](const int i_begin, const int i_end) { for (int i = i_begin; ...) ... });
 /// Results never depend on this choice: every loop writes only its own particle's entries and
 /// reductions use fixed chunks.
+#include <algorithm>
+#include <atomic>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace nrt {
 
 #ifndef NRT_PARALLEL_MIN  // tests build variants with -DNRT_PARALLEL_MIN=0 to force threads
@@ -15,5 +25,50 @@ namespace nrt {
 #endif
 inline constexpr int parallel_min = NRT_PARALLEL_MIN;
 inline constexpr int parallel_min_pair = NRT_PARALLEL_MIN_PAIR;
+
+/// The schedule of a pair pass: [0, n) in chunks. Each thread first runs, in order, the chunks
+/// of the block that `schedule(static)` gives it in the per-particle loops, so the sums it
+/// writes there are read back from its own core's cache (with `schedule(dynamic)` the
+/// integrator after a DEM contact pass ran 3x slower on two threads). A thread that finishes
+/// its block then takes what is left of the others', so a thread whose core is busy with
+/// another process does not hold up the pass.
+/// Needs: `run` called by every thread of one `#pragma omp parallel` region (or outside one:
+/// then it runs everything). Guarantees: f(b, e) is called exactly once for each chunk, the
+/// chunks tile [0, n).
+class Chunks {
+ public:
+  static constexpr int max_blocks = 64;  ///< threads beyond it own no block (they only help)
+
+  explicit Chunks(int n, int chunk = 32) : n_(n), chunk_(std::max(chunk, 1)) {}
+  Chunks(const Chunks&) = delete;
+  Chunks& operator=(const Chunks&) = delete;
+
+  template <class F>
+  void run(F&& f) {
+#ifdef _OPENMP
+    const int threads = omp_get_num_threads(), me = omp_get_thread_num();
+#else
+    const int threads = 1, me = 0;
+#endif
+    const int blocks = std::min(threads, max_blocks);
+    for (int k = 0; k < blocks; ++k) {  // my block first, then the others in turn
+      const int u = (me + k) % blocks;
+      const int q = n_ / blocks, r = n_ % blocks;  // libgomp's static split: the first r get q+1
+      const int b = u * q + std::min(u, r), e = b + q + (u < r ? 1 : 0);
+      for (;;) {
+        const long lo = b + long(taken_[u].next.fetch_add(1, std::memory_order_relaxed)) * chunk_;
+        if (lo >= e) break;
+        f(int(lo), int(std::min<long>(lo + chunk_, e)));
+      }
+    }
+  }
+
+ private:
+  struct alignas(64) Counter {
+    std::atomic<int> next{0};  ///< the next chunk of this block to hand out
+  };
+  int n_, chunk_;
+  Counter taken_[max_blocks];
+};
 
 }  // namespace nrt

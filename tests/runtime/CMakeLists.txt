@@ -29,7 +29,7 @@ nrt_hand_case(hand_case_par)
 # Pure runtime tests (headers + libnrt), no executables run.
 naut_gtest(test_rt_core unit
   SOURCES tensor_test.cpp kernels_test.cpp rng_reduce_test.cpp neighbours_test.cpp
-    rebuild_test.cpp
+    rebuild_test.cpp parallel_test.cpp
   DEPS nrt)
 
 # The executables' contract, on the hand cases (run as child processes).

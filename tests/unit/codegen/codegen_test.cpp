@@ -200,13 +200,16 @@ TEST(Codegen, ParallelLoopsHaveThresholdsAndPairPassesBalanceLoad) {
   Fixture f;
   build_case(f);
   const std::string cpp = f.generate();
-  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(dynamic, 32) reduction(| : bad) "
-                             "if (n > nrt::parallel_min_pair)"));
+  EXPECT_THAT(cpp, HasSubstr("nrt::Chunks chunks(n);"));  // own static block first, then help
+  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel reduction(| : bad) "
+                             "if (n > nrt::parallel_min_pair)\n"
+                             "    chunks.run([&](const int i_begin, const int i_end) {\n"
+                             "      for (int i = i_begin; i < i_end; ++i) {"));
   EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(static) reduction(| : bad) "
                              "if (n > nrt::parallel_min)"));
   EXPECT_THAT(cpp, HasSubstr("schedule(static) if (s.n > nrt::parallel_min)"));  // create()
   // Every parallel loop has an if clause.
-  EXPECT_EQ(count_of(cpp, "#pragma omp parallel for"), count_of(cpp, "nrt::parallel_min"));
+  EXPECT_EQ(count_of(cpp, "#pragma omp parallel"), count_of(cpp, "nrt::parallel_min"));
 }
 
 TEST(Codegen, RepeatedSubexpressionsOfAnEquationAreComputedOnce) {
