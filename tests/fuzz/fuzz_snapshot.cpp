@@ -32,11 +32,17 @@
 #endif
 #endif
 #ifdef NAUT_FUZZ_ASAN
+#include <pthread.h>  // pthread_atfork
 #include <sanitizer/asan_interface.h>
+#include <sanitizer/common_interface_defs.h>
 #include <signal.h>  // sigprocmask
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #endif
 
 namespace {
@@ -51,6 +57,28 @@ bool consistent(const nrt::io::Snapshot& s) {
 #ifdef NAUT_FUZZ_ASAN
 pid_t harness_pid = 0;
 
+// The report ASan hands the callback is its message buffer, which holds everything the process
+// printed since it started (64 KiB, then truncated), and a forked child inherits the parent's:
+// after ~200,000 inputs the parent's warnings (allocations libhdf5 asked for and got NULL, see
+// __asan_default_options) had filled it, the child's report was cut after its first line and,
+// undecided, counted as ours (2026-12-25). So a child writes its sanitizer output to a file of
+// its own, child_logs/child.<pid> (set after fork), and on_asan_report classifies that.
+std::string child_logs;
+
+void in_forked_child() {
+  if (!child_logs.empty()) __sanitizer_set_report_path((child_logs + "/child").c_str());
+}
+
+/// The child's own report: its log file when it holds one, else ASan's buffer.
+std::string child_report(const char* buffer) {
+  const std::string path = child_logs + "/child." + std::to_string(getpid());
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string own = text.str();
+  return own.find("ERROR: AddressSanitizer") != std::string::npos ? own : std::string(buffer);
+}
+
 /// ASan's report callback. In the forked child that reads an .h5 (read_snapshot), a memory error
 /// inside libhdf5 is the library crashing on a corrupted file, which without ASan is at best an
 /// unnoticed over-read and at worst a SIGSEGV: end the child with SIGSEGV, which read_snapshot
@@ -58,11 +86,12 @@ pid_t harness_pid = 0;
 /// process) stays a finding.
 void on_asan_report(const char* report) {
   if (getpid() == harness_pid) return;
-  if (!naut::fuzz::all_stacks_in_libhdf5(report)) {
+  const std::string text = child_report(report);
+  if (!naut::fuzz::all_stacks_in_libhdf5(text)) {
     // A finding: the child's stderr is discarded, so keep its report where asked.
     if (const char* keep = std::getenv("NAUT_FUZZ_CHILD_REPORT")) {
       if (std::FILE* f = std::fopen(keep, "w")) {
-        std::fputs(report, f);
+        std::fputs(text.c_str(), f);
         std::fclose(f);
       }
     }
@@ -96,6 +125,10 @@ extern "C" const char* __asan_default_options() {
 extern "C" const char* __lsan_default_suppressions() {
   return "leak:libhdf5_serial.so\n";
 }
+// Without the summary of suppressions used, which every child would print when it exits.
+extern "C" const char* __lsan_default_options() {
+  return "print_suppressions=0";
+}
 
 // The .h5 reader lives in lib/libnrt_hdf5.so, which libnrt loads on first use
 // (runtime/src/h5_module.hpp). Loaded here, before fuzzing starts, libFuzzer counts its coverage
@@ -112,6 +145,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const bool hooked = [] {
     harness_pid = getpid();
     __asan_set_error_report_callback(on_asan_report);
+    child_logs = naut::fuzz::scratch_path(".children");
+    ::mkdir(child_logs.c_str(), 0700);
+    pthread_atfork(nullptr, nullptr, in_forked_child);
     return true;
   }();
   (void)hooked;
@@ -126,6 +162,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const bool direct = std::getenv("NAUT_FUZZ_H5_DIRECT") != nullptr;
   auto got =
       direct && path == h5 ? nrt::io::detail::read_h5(path, "") : nrt::io::read_snapshot(path);
+#ifdef NAUT_FUZZ_ASAN
+  if (path == h5) {  // the children's logs (warnings, reports classified as libhdf5's)
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(child_logs, ec))
+      std::filesystem::remove(e.path(), ec);
+  }
+#endif
   if (auto* s = std::get_if<nrt::io::Snapshot>(&got)) {
     if (!consistent(*s)) __builtin_trap();
     return 0;
