@@ -85,12 +85,37 @@ TEST(FuzzRegressions, ExamplesGoThroughTheFrontEnd) {
 // the ordinary allocator the same files happen to give clean HDF5 errors.
 #if defined(__SANITIZE_ADDRESS__)
 constexpr bool asan = true;
+#define NAUT_REPLAY_ASAN_BUFFER 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
 constexpr bool asan = true;
+#define NAUT_REPLAY_ASAN_BUFFER 1
 #else
 constexpr bool asan = false;
 #endif
+#ifdef NAUT_REPLAY_ASAN_BUFFER
+#include <sanitizer/common_interface_defs.h>
+#endif
+
+// fuzz_snapshot's check of a forked child after ~200,000 inputs (2026-12-25): ASan's message
+// buffer, which the child inherits, was full of the parent's earlier output, the child's report
+// was cut after its first line and counted as ours (regressions/snapshot/
+// hdf5-child-report-cut-short.bin was that input). The child now classifies its own log. Fill
+// the buffer, then replay inputs whose child reports libhdf5's over-read: still no finding (a
+// finding traps).
+TEST(FuzzRegressions, ChildReportsSurviveAFullSanitizerBuffer) {
+#ifdef NAUT_REPLAY_ASAN_BUFFER
+  const std::string filler(90, 'x');
+  for (int k = 0; k < 1000; ++k) __sanitizer_report_error_summary(filler.c_str());  // 100 KB
+  const fs::path dir = fs::path(NAUT_SOURCE_DIR) / "tests" / "fuzz" / "regressions" / "snapshot";
+  for (const char* f : {"hdf5-attr-heap-overread.bin", "hdf5-child-report-cut-short.bin"}) {
+    SCOPED_TRACE(f);
+    EXPECT_GE(feed(naut_fuzz_snapshot, slurp(dir / f)), -1);
+  }
+#else
+  GTEST_SKIP() << "needs ASan";
+#endif
+}
 #else
 constexpr bool asan = false;
 #endif
