@@ -11,6 +11,13 @@
 
 #include "nrt/parallel.hpp"
 
+// libomp keeps the descriptors of the threads of a team larger than any before it (3 and 5
+// threads here, 1,440 bytes each) until the library unloads, which is after LeakSanitizer's check
+// at exit (the ASan tree reported them): libomp's, not a leak of ours.
+extern "C" const char* __lsan_default_suppressions() {
+  return "leak:libomp.so\n";
+}
+
 namespace {
 
 /// How often each index of [0, n) was visited by `threads` threads (0: outside a region).
