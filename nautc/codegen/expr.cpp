@@ -440,7 +440,8 @@ std::string ExprEmitter::builtin(const Expr& e, const Call& c, const ExprContext
     return fmt::format("s.rand({}, {}, {}, {})", id, it->second, emit(*c.args[0], ctx),
                        emit(*c.args[1], ctx));
   }
-  if (b == "kernel" || b == "kernel_deriv") return kernel_call(b, c, ctx);
+  if (b == "kernel" || b == "kernel_deriv" || b == "kernel_deriv_over_d")
+    return kernel_call(b, c, ctx);
   return integrator(b, c, ctx);
 }
 
@@ -465,8 +466,9 @@ std::string ExprEmitter::integrator(const std::string& b, const Call& c,
 std::string ExprEmitter::kernel_call(const std::string& b, const Call& c,
                                      const ExprContext& ctx) const {
   const int id = int_arg(*c.args.at(0));
-  return fmt::format("{}::{}({}, {})", kernel_struct(id), b == "kernel" ? "w" : "dw",
-                     emit(*c.args.at(1), ctx), emit(*c.args.at(2), ctx));
+  const char* form = b == "kernel" ? "w" : b == "kernel_deriv" ? "dw" : "dw_over_d";
+  return fmt::format("{}::{}({}, {})", kernel_struct(id), form, emit(*c.args.at(1), ctx),
+                     emit(*c.args.at(2), ctx));
 }
 
 std::string ExprEmitter::pair_call(const Call& c, const ExprContext& ctx) const {

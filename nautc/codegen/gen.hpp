@@ -1,6 +1,7 @@
 #pragma once
 /// Shared state of one code generation run (internal to codegen): the writer, the expression
 /// emitter and helpers for comments and #line directives.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,16 @@
 #include "lower/symmetry.hpp"
 
 namespace naut::codegen {
+
+/// A costly term of a neighbour pass's pair bodies that reads only j's values and globals,
+/// computed once per particle before the pass (invariants.cpp).
+struct PairInvariant {
+  std::string array;  ///< its Scratch member ("td0")
+  std::string type;   ///< double, V or M
+  std::string at_j;   ///< the term as the pair body writes it at j
+  std::string at_i;   ///< the same term at i (the body may read it there too)
+  std::string local;  ///< the pass's pointer to the array ("T0")
+};
 
 struct Gen {
   Gen(const lower::LoopProgram& l, const SourceManager& s, const CodegenOptions& o)
@@ -31,6 +42,9 @@ struct Gen {
   /// "the equation at case.ntl:22".
   std::string message_label(const lower::Assign& a) const;
   bool has_scratch() const;
+
+  /// pair_invariants()' results, computed once per loop.
+  mutable std::map<const lower::Loop*, std::vector<PairInvariant>> invariants;
 };
 
 /// How an all-pairs loop runs on MPI ranks (mpi.cpp): a ring pass of r and at most one scalar
@@ -62,23 +76,20 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
 void emit_half_pass(Gen& g, const lower::Loop& loop, const std::vector<lower::Parity>& parity);
 /// In the tail loop after emit_half_pass: each sum's value at i, `s<id>` (and its stored copy).
 void emit_half_values(Gen& g, const lower::Loop& loop);
-/// A costly term of a neighbour pass's pair bodies that reads only j's values and globals,
-/// computed once per particle before the pass (invariants.cpp).
-struct PairInvariant {
-  std::string array;  ///< its Scratch member ("td0")
-  std::string type;   ///< double, V or M
-  std::string at_j;   ///< the term as the pair body writes it at j
-  std::string at_i;   ///< the same term at i (the body may read it there too)
-  std::string local;  ///< the pass's pointer to the array ("T0")
-};
 /// The invariants of `loop`: none for plain and all-pairs loops or when
 /// CodegenOptions::pair_invariants is off. The passes share the Scratch arrays (each recomputes
 /// them): `t<d|v|m><k>`, the k-th of its type (double, V, M) in the pass.
-std::vector<PairInvariant> pair_invariants(const Gen& g, const lower::Loop& loop);
+/// Computed on the first call for a loop, then read from Gen::invariants.
+const std::vector<PairInvariant>& pair_invariants(const Gen& g, const lower::Loop& loop);
 /// Writes the loop computing the invariants over every particle, ghosts included (after the
 /// pass's refreshes), and their `local` pointers; returns the emitter's replacements (both
 /// ends' texts → `local[j]` / `local[i]`) for the pair bodies.
 Cse emit_pair_invariants(Gen& g, const std::vector<PairInvariant>& inv);
+/// A global equation of the step: `G.x = …;` with its finite (and, for dt, positive) check
+/// (globals.cpp).
+void write_global(Gen& g, const lower::GlobalSet& gs);
+/// A reduction of the step: `const T R<id> = s.reduce_<op>(s.n, …);` (globals.cpp).
+void write_reduce(Gen& g, const lower::Reduce& r);
 /// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.

@@ -103,9 +103,7 @@ void collect(const ast::Program& p, const Expr& e, std::vector<const Expr*>& out
   lower::for_each_child(e, [&](const Expr& x) { collect(p, x, out); });
 }
 
-}  // namespace
-
-std::vector<PairInvariant> pair_invariants(const Gen& g, const lower::Loop& loop) {
+std::vector<PairInvariant> compute_invariants(const Gen& g, const lower::Loop& loop) {
   std::vector<PairInvariant> out;
   if (!g.opt.pair_invariants || loop.kind != lower::LoopKind::cells) return out;
   std::vector<const Expr*> terms;
@@ -138,6 +136,14 @@ std::vector<PairInvariant> pair_invariants(const Gen& g, const lower::Loop& loop
   return out;
 }
 
+}  // namespace
+
+const std::vector<PairInvariant>& pair_invariants(const Gen& g, const lower::Loop& loop) {
+  auto it = g.invariants.find(&loop);
+  if (it == g.invariants.end()) it = g.invariants.emplace(&loop, compute_invariants(g, loop)).first;
+  return it->second;
+}
+
 Cse emit_pair_invariants(Gen& g, const std::vector<PairInvariant>& inv) {
   Cse names;
   if (inv.empty()) return names;
@@ -146,10 +152,12 @@ Cse emit_pair_invariants(Gen& g, const std::vector<PairInvariant>& inv) {
       "// pair invariants: terms that read only j, once per particle (ghosts too), not per pair");
   w.line("const int n_all = static_cast<int>(P.r.size());");
   for (const auto& v : inv) w.line(fmt::format("S.{}.resize(n_all);", v.array));
-  w.directive("#pragma omp parallel for schedule(static) if (n_all > nrt::parallel_min)");
+  w.open("nrt::parallel_run(n_all > nrt::parallel_min, [&] {");
+  w.directive("#pragma omp for schedule(static) nowait");
   w.open("for (int j = 0; j < n_all; ++j) {");
   for (const auto& v : inv) w.line(fmt::format("S.{}[j] = {};", v.array, v.at_j));
   w.close();
+  w.close("});");
   for (const auto& v : inv) {
     w.line(fmt::format("const {}* const {} = S.{}.data();", v.type, v.local, v.array));
     names.names.emplace(v.at_j, v.local + "[j]");

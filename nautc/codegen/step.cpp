@@ -145,14 +145,13 @@ class LoopWriter {
     prologue();
     if (ring_) ring();
     if (!half_.empty()) emit_half_pass(g_, loop_, half_);  // half.cpp
-    if (!loop_.body.empty())
-      w.line("unsigned bad = 0;  // bit k: equation k of this loop wrote a non-finite value");
     open_particles();
     if (!loop_.sums.empty())
       ring_ ? ring_values() : half_.empty() ? sums() : emit_half_values(g_, loop_);
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
     w.close();
     if (loop_.kind != LoopKind::plain) w.close("});");
+    w.close("});");
     if (list_ == ListUse::build)
       w.line("if (!L.complete()) L.build(nb, P.r.data(), n, list_reach2);  // a particle had more");
     epilogue();
@@ -203,19 +202,29 @@ class LoopWriter {
     return g_.p.pair_instances.at(s.instance);
   }
 
-  /// Opens the loop over i: static blocks for plain loops (short, memory-bound), nrt::Chunks for
-  /// pair passes (own block first, then help: nrt/parallel.hpp). Results cannot differ: every i
-  /// writes only its own entries and `bad` is an OR.
+  /// Opens the loop over i inside nrt::parallel_or (a team only when the loop is long enough
+  /// and threads are available; no OpenMP call at all otherwise): static blocks for plain loops
+  /// (short, memory-bound), nrt::Chunks for pair passes (own block first, then help:
+  /// nrt/parallel.hpp). Results cannot differ: every i writes only its own entries and the
+  /// flags (`bad`, per thread) are ORed into `failed`.
   void open_particles() {
     Writer& w = g_.w;
-    const std::string bad = loop_.body.empty() ? "" : " reduction(| : bad)";
-    if (loop_.kind == LoopKind::plain) {
-      w.directive("#pragma omp parallel for schedule(static)" + bad +
-                  " if (n > nrt::parallel_min)");
+    const bool plain = loop_.kind == LoopKind::plain;
+    if (!plain)
+      w.line("nrt::Chunks chunks(n);  // own static block first, then what is left of the others'");
+    const std::string cond = plain ? "n > nrt::parallel_min" : "n > nrt::parallel_min_pair";
+    if (loop_.body.empty()) {
+      w.open("nrt::parallel_run(" + cond + ", [&] {");
+    } else {
+      w.line(
+          "// bit k of `bad` (each thread's own): equation k of this loop wrote a non-finite "
+          "value");
+      w.open("unsigned failed = nrt::parallel_or(" + cond + ", [&](unsigned& bad) {");
+    }
+    if (plain) {
+      w.directive("#pragma omp for schedule(static) nowait");
       return w.open("for (int i = 0; i < n; ++i) {");
     }
-    w.line("nrt::Chunks chunks(n);  // own static block first, then what is left of the others'");
-    w.directive("#pragma omp parallel" + bad + " if (n > nrt::parallel_min_pair)");
     w.open("chunks.run([&](const int i_begin, const int i_end) {");
     w.open("for (int i = i_begin; i < i_end; ++i) {");
   }
@@ -648,11 +657,13 @@ class LoopWriter {
       if (a.buffered && swapped.insert(a.symbol).second)
         w.line(fmt::format("{}.swap({});", g_.ex.field_array(a.symbol), g_.ex.buffer(a.symbol)));
     if (loop_.body.empty()) return;
-    w.line("bad = s.agree_bad(bad);  // MPI: every rank then makes the same (collective) checks");
-    w.open("if (bad != 0u) {");
+    w.line(
+        "failed = s.agree_bad(failed);  // MPI: every rank then makes the same (collective) "
+        "checks");
+    w.open("if (failed != 0u) {");
     for (std::size_t k = 0; k < loop_.body.size(); ++k) {
       const Assign& a = loop_.body[k];
-      w.line(fmt::format("if ((bad & {:#x}u) != 0u && !s.finite({}, {}, {}))", 1u << k,
+      w.line(fmt::format("if ((failed & {:#x}u) != 0u && !s.finite({}, {}, {}))", 1u << k,
                          g_.ex.field_array(a.symbol), cpp_string(g_.message_label(a)),
                          cpp_string(g_.p.symbols[a.symbol].name)));
       w.line("  return nrt::Status::failed;");
@@ -678,40 +689,6 @@ class LoopWriter {
   const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums
   mutable Cse invariants_;  ///< this pass's pair invariants: term text -> `T<k>[j]` / `T<k>[i]`
 };
-
-void write_global(Gen& g, const lower::GlobalSet& gs) {
-  const Assign& a = gs.assign;
-  const ast::Equation& eq = *a.eq;
-  ExprContext c;
-  c.where = Where::global;
-  c.user_dt = a.kind == TargetKind::dt;  // `dt = dt * 1.1` grows the user's dt, not a clipped one
-  g.w.blank();
-  g.line_directive(eq.range);
-  g.w.open("{  // " + g.source_comment(eq.range));
-  if (eq.where) g.w.open(fmt::format("if ({}) {{", g.ex.emit(*eq.where, c)));
-  const std::string target = g.ex.global(a.symbol);
-  g.w.line(
-      fmt::format("const {} v = {};", g.ex.value_type(a.type), g.ex.emit_as(*eq.rhs, a.type, c)));
-  g.w.line(fmt::format("if (!s.finite_global(v, {}, {})) return nrt::Status::failed;",
-                       cpp_string(g.message_label(a)), cpp_string(g.p.symbols[a.symbol].name)));
-  if (a.history) g.w.line(fmt::format("{} = {};", g.ex.history(a.symbol), target));
-  g.w.line(target + " = v;");
-  if (a.kind == TargetKind::dt)
-    g.w.line(fmt::format("if (!s.positive_dt({})) return nrt::Status::failed;",
-                         cpp_string(g.message_label(a))));
-  if (eq.where) g.w.close();
-  g.w.close();
-}
-
-void write_reduce(Gen& g, const lower::Reduce& r) {
-  ExprContext c;
-  c.where = Where::particle;
-  g.w.blank();
-  g.line_directive(r.call->callee_range.valid() ? r.call->callee_range : SourceRange{});
-  g.w.line(fmt::format("const {} {} = s.reduce_{}(s.n, [&](int i) {{ return {}; }});",
-                       g.ex.value_type(r.type), g.ex.reduction(r.id), r.op,
-                       g.ex.emit(*r.call->args.at(0), c)));
-}
 
 }  // namespace
 

@@ -136,15 +136,18 @@ constexpr std::string_view ntl_keywords[] = {
     "not",        "true", "false", "for",   "steps",  "all"};
 
 constexpr std::string_view ntl_builtins[] = {
-    "r",       "id",           "t",         "pi",       "e_x",        "e_y",       "e_z",   "r_ij",
-    "d_ij",    "n_ij",         "abs",       "sqrt",     "cbrt",       "exp",       "log",   "log10",
-    "sin",     "cos",          "tan",       "asin",     "acos",       "atan",      "sinh",  "cosh",
-    "tanh",    "floor",        "ceil",      "round",    "sign",       "atan2",     "pow",   "clamp",
-    "mod",     "dot",          "cross",     "perp",     "norm",       "normalize", "outer", "emul",
-    "ediv",    "transpose",    "trace",     "det",      "inverse",    "identity",  "if",    "rand",
-    "euler",   "predictor",    "corrector", "verlet_r", "verlet_v",   "mean",      "min",   "max",
-    "kernel",  "kernel_deriv", "elem",      "vtk",      "vtk_binary", "hdf5",      "none",  "cell",
-    "lattice", "file",         "snapshot",  "boundary", "periodic",   "symmetric", "cutoff"};
+    "r",          "id",        "t",         "pi",           "e_x",      "e_y",
+    "e_z",        "r_ij",      "d_ij",      "n_ij",         "abs",      "sqrt",
+    "cbrt",       "exp",       "log",       "log10",        "sin",      "cos",
+    "tan",        "asin",      "acos",      "atan",         "sinh",     "cosh",
+    "tanh",       "floor",     "ceil",      "round",        "sign",     "atan2",
+    "pow",        "clamp",     "mod",       "dot",          "cross",    "perp",
+    "norm",       "normalize", "outer",     "emul",         "ediv",     "transpose",
+    "trace",      "det",       "inverse",   "identity",     "if",       "rand",
+    "euler",      "predictor", "corrector", "verlet_r",     "verlet_v", "mean",
+    "min",        "max",       "kernel",    "kernel_deriv", "elem",     "vtk",
+    "vtk_binary", "hdf5",      "none",      "cell",         "lattice",  "file",
+    "snapshot",   "boundary",  "periodic",  "symmetric",    "cutoff",   "kernel_deriv_over_d"};
 
 constexpr std::string_view kernel_families[] = {
     "quadratic", "cubic", "wendland_c2", "wendland_c4", "quintic", "gaussian", "tophat", "cone"};

@@ -57,6 +57,7 @@ constexpr std::array table = {
     Builtin{"verlet_v", 3, R::integrator, false},
     Builtin{"kernel", 3, R::kernel, false},
     Builtin{"kernel_deriv", 3, R::kernel, false},
+    Builtin{"kernel_deriv_over_d", 3, R::kernel, false},
     Builtin{"sum", 1, R::reduce_sum, true},
     Builtin{"mean", 1, R::reduce_sum, true},
     Builtin{"max", 1, R::reduce_extremum, true},

@@ -23,8 +23,9 @@
 ///   verlet_r(r, v, a, dt): r + v*dt + a*dt²/2
 ///   verlet_v(v, a, dt): v + (a + a⁽¹⁾)*dt/2 (a⁽¹⁾: a before its last assignment; a is a field
 ///                            or var)
-///   kernel(K, d, R) → s, kernel_deriv(K, d, R) → s   K a kernel name (constant; see kernels.hpp)
-///   reductions (CallKind::reduction, one argument): sum(T) → T, mean(T) → T, max(s) → s,
+///   kernel(K, d, R), kernel_deriv(K, d, R), kernel_deriv_over_d(K, d, R) → s   K a kernel name
+///   (constant; see kernels.hpp) reductions (CallKind::reduction, one argument): sum(T) → T,
+///   mean(T) → T, max(s) → s,
 ///                            min(s) → s; global (deterministic over all real particles)
 ///
 /// Integrators appear only in step equations (never in pair bodies); rand and reductions never in

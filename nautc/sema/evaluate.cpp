@@ -271,7 +271,7 @@ Opt Evaluator::multiply(const ConstValue& a, const ConstValue& b) {
 Opt Evaluator::node(const Expr& e, const ast::Call& c) {
   if (c.kind == ast::CallKind::function) return c.expansion ? eval(*c.expansion) : std::nullopt;
   if (c.kind != ast::CallKind::builtin) return std::nullopt;
-  if (c.builtin == "kernel" || c.builtin == "kernel_deriv") {
+  if (c.builtin == "kernel" || c.builtin == "kernel_deriv" || c.builtin == "kernel_deriv_over_d") {
     auto id = c.args.size() == 3 && c.args[0] ? kernel_of(ctx_, *c.args[0]) : std::nullopt;
     auto k = id ? kernel_from_id(*id) : std::nullopt;
     Opt d = k ? eval(*c.args[1]) : std::nullopt;
@@ -279,8 +279,9 @@ Opt Evaluator::node(const Expr& e, const ast::Call& c) {
     if (!r) return r;
     if (r->v[0] <= 0) return fail(*c.args[2], c.builtin + "() needs a positive support radius");
     const double d0 = std::fabs(d->v[0]);
-    return scalar(c.builtin == "kernel" ? kernel_value(*k, d0, r->v[0])
-                                        : kernel_derivative(*k, d0, r->v[0]));
+    return scalar(c.builtin == "kernel"         ? kernel_value(*k, d0, r->v[0])
+                  : c.builtin == "kernel_deriv" ? kernel_derivative(*k, d0, r->v[0])
+                                                : kernel_derivative_over_d(*k, d0, r->v[0]));
   }
   std::vector<ConstValue> args;
   for (const auto& a : c.args) {

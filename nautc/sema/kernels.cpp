@@ -33,37 +33,45 @@ std::optional<KernelInfo> find_original(std::string_view name) {
   return std::nullopt;
 }
 
+/// What a kernel call computes: W, dW/dd or (dW/dd) / d.
+enum class Form { w, dw, dw_over_d };
+
+template <class K>
+double eval_form(Form f, double d, double R) {
+  return f == Form::w ? K::w(d, R) : f == Form::dw ? K::dw(d, R) : K::dw_over_d(d, R);
+}
+
 template <template <int> class K>
-double eval(int dim, bool derivative, double d, double R) {
+double eval(int dim, Form f, double d, double R) {
   switch (dim) {
     case 1:
-      return derivative ? K<1>::dw(d, R) : K<1>::w(d, R);
+      return eval_form<K<1>>(f, d, R);
     case 2:
-      return derivative ? K<2>::dw(d, R) : K<2>::w(d, R);
+      return eval_form<K<2>>(f, d, R);
     default:
-      return derivative ? K<3>::dw(d, R) : K<3>::w(d, R);
+      return eval_form<K<3>>(f, d, R);
   }
 }
 
-double evaluate(KernelInfo k, bool derivative, double d, double R) {
+double evaluate(KernelInfo k, Form form, double d, double R) {
   namespace nk = nrt::kernels;
   switch (k.family) {
     case KernelFamily::quadratic:
-      return eval<nk::quadratic>(k.dim, derivative, d, R);
+      return eval<nk::quadratic>(k.dim, form, d, R);
     case KernelFamily::cubic:
-      return eval<nk::cubic>(k.dim, derivative, d, R);
+      return eval<nk::cubic>(k.dim, form, d, R);
     case KernelFamily::wendland_c2:
-      return eval<nk::wendland_c2>(k.dim, derivative, d, R);
+      return eval<nk::wendland_c2>(k.dim, form, d, R);
     case KernelFamily::wendland_c4:
-      return eval<nk::wendland_c4>(k.dim, derivative, d, R);
+      return eval<nk::wendland_c4>(k.dim, form, d, R);
     case KernelFamily::quintic:
-      return eval<nk::quintic>(k.dim, derivative, d, R);
+      return eval<nk::quintic>(k.dim, form, d, R);
     case KernelFamily::gaussian:
-      return eval<nk::gaussian>(k.dim, derivative, d, R);
+      return eval<nk::gaussian>(k.dim, form, d, R);
     case KernelFamily::tophat:
-      return eval<nk::tophat>(k.dim, derivative, d, R);
+      return eval<nk::tophat>(k.dim, form, d, R);
     case KernelFamily::cone:
-      return eval<nk::cone>(k.dim, derivative, d, R);
+      return eval<nk::cone>(k.dim, form, d, R);
   }
   return 0.0;
 }
@@ -115,10 +123,13 @@ std::string_view family_name(KernelFamily family) {
 }
 
 double kernel_value(KernelInfo k, double d, double R) {
-  return evaluate(k, false, d, R);
+  return evaluate(k, Form::w, d, R);
 }
 double kernel_derivative(KernelInfo k, double d, double R) {
-  return evaluate(k, true, d, R);
+  return evaluate(k, Form::dw, d, R);
+}
+double kernel_derivative_over_d(KernelInfo k, double d, double R) {
+  return evaluate(k, Form::dw_over_d, d, R);
 }
 
 }  // namespace naut::sema

@@ -53,5 +53,7 @@ std::string_view family_name(KernelFamily family);
 /// constant kernel calls with these).
 double kernel_value(KernelInfo k, double d, double R);
 double kernel_derivative(KernelInfo k, double d, double R);
+/// (dW/dd) / d, as the runtime's dw_over_d computes it (its limit or 0 at d = 0).
+double kernel_derivative_over_d(KernelInfo k, double d, double R);
 
 }  // namespace naut::sema

@@ -105,8 +105,7 @@ template <class F>
 void half_pairs(int n, F&& row) {
   const HalfTiles t = half_tiles(n);
   const int rounds = t.count - 1, per_round = t.count / 2;
-#pragma omp parallel if (n > parallel_min_pair)
-  {
+  parallel_run(n > parallel_min_pair, [&] {
     for (int r = 0; r < rounds; ++r) {
 #pragma omp for schedule(dynamic, 1)
       for (int k = 0; k < per_round; ++k) {
@@ -119,7 +118,7 @@ void half_pairs(int n, F&& row) {
 #pragma omp for schedule(dynamic, 1)
     for (int a = 0; a < t.count; ++a)
       for (int i = t.begin(a), e = t.end(a); i + 1 < e; ++i) row(i, i + 1, e);
-  }
+  });
 }
 
 }  // namespace nrt

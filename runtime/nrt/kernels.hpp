@@ -1,5 +1,6 @@
 #pragma once
-/// SPH kernels: nrt::kernels::FAMILY<Dim>::w(d, R) and ::dw(d, R) = dW/dd.
+/// SPH kernels: nrt::kernels::FAMILY<Dim>::w(d, R), ::dw(d, R) = dW/dd and
+/// ::dw_over_d(d, R) = (dW/dd) / d, so that the gradient -dw(d) r_ij/d is -dw_over_d(d) r_ij.
 ///
 /// Needs: d >= 0 (a distance) and R > 0 (the support radius). h = R/2 and q = d/h in [0, 2]
 /// (the original's convention); W = C_Dim / h^Dim * f(q) and W = dW = 0 for d >= R.
@@ -58,6 +59,7 @@ struct quadratic {
     if (q >= 2.0) return 0.0;
     return c * detail::pow_of<Dim>(ih) * ih * (0.375 * q - 0.75);
   }
+  static double dw_over_d(double d, double R) { return d > 0.0 ? dw(d, R) / d : 0.0; }
 };
 
 template <int Dim>
@@ -77,6 +79,12 @@ struct cubic {
     const double f = q < 1.0 ? -3.0 * q + 2.25 * q * q : -0.75 * (2.0 - q) * (2.0 - q);
     return c * detail::pow_of<Dim>(ih) * ih * f;
   }
+  static double dw_over_d(double d, double R) {
+    const double ih = 2.0 / R, q = d * ih;
+    if (q >= 2.0) return 0.0;
+    if (q < 1.0) return c * detail::pow_of<Dim>(ih) * ih * ih * (-3.0 + 2.25 * q);
+    return c * detail::pow_of<Dim>(ih) * ih * (-0.75 * (2.0 - q) * (2.0 - q)) / d;
+  }
 };
 
 template <int Dim>
@@ -94,6 +102,12 @@ struct wendland_c2 {
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q;
     return c * detail::pow_of<Dim>(ih) * ih * (-5.0 * q * u * u * u);
+  }
+  static double dw_over_d(double d, double R) {
+    const double ih = 2.0 / R, q = d * ih;
+    if (q >= 2.0) return 0.0;
+    const double u = 1.0 - 0.5 * q;
+    return c * detail::pow_of<Dim>(ih) * ih * ih * (-5.0 * u * u * u);
   }
 };
 
@@ -113,6 +127,12 @@ struct wendland_c4 {
     if (q >= 2.0) return 0.0;
     const double u = 1.0 - 0.5 * q, u5 = u * u * u * u * u;
     return c * detail::pow_of<Dim>(ih) * ih * (-14.0 / 3.0 * q * (1.0 + 2.5 * q) * u5);
+  }
+  static double dw_over_d(double d, double R) {
+    const double ih = 2.0 / R, q = d * ih;
+    if (q >= 2.0) return 0.0;
+    const double u = 1.0 - 0.5 * q, u5 = u * u * u * u * u;
+    return c * detail::pow_of<Dim>(ih) * ih * ih * (-14.0 / 3.0 * (1.0 + 2.5 * q) * u5);
   }
 };
 
@@ -138,6 +158,12 @@ struct quintic {
     if (s < 1.0) f -= 75.0 * p4(1.0 - s);
     return c * detail::pow_of<Dim>(ih) * ih * (f * 1.5);
   }
+  /// At d = 0 the limit 1.5² f''(0) = -270 (in units of c ih^Dim ih²).
+  static double dw_over_d(double d, double R) {
+    if (d > 0.0) return dw(d, R) / d;
+    const double ih = 2.0 / R;
+    return c * detail::pow_of<Dim>(ih) * ih * ih * -270.0;
+  }
 };
 
 template <int Dim>
@@ -155,6 +181,11 @@ struct gaussian {
     if (q >= 2.0) return 0.0;
     return c * detail::pow_of<Dim>(ih) * ih * (-2.0 * q * std::exp(-q * q));
   }
+  static double dw_over_d(double d, double R) {
+    const double ih = 2.0 / R, q = d * ih;
+    if (q >= 2.0) return 0.0;
+    return c * detail::pow_of<Dim>(ih) * ih * ih * (-2.0 * std::exp(-q * q));
+  }
 };
 
 template <int Dim>
@@ -162,6 +193,7 @@ struct tophat {
   static constexpr double c = detail::pick<Dim>(0.5, 1.0 / detail::pi, 3.0 / (4.0 * detail::pi));
   static double w(double d, double R) { return d < R ? c * detail::inv_pow<Dim>(R) : 0.0; }
   static double dw(double, double) { return 0.0; }
+  static double dw_over_d(double, double) { return 0.0; }
 };
 
 template <int Dim>
@@ -171,6 +203,7 @@ struct cone {
     return d < R ? c * detail::inv_pow<Dim>(R) * (1.0 - d / R) : 0.0;
   }
   static double dw(double d, double R) { return d < R ? -c * detail::inv_pow<Dim>(R) / R : 0.0; }
+  static double dw_over_d(double d, double R) { return d > 0.0 ? dw(d, R) / d : 0.0; }
 };
 
 }  // namespace nrt::kernels

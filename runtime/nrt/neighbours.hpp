@@ -36,6 +36,7 @@
 #include "nrt/domain.hpp"
 #include "nrt/pair_list.hpp"
 #include "nrt/pairs.hpp"
+#include "nrt/parallel.hpp"
 #include "nrt/verlet.hpp"
 
 namespace nrt {
@@ -205,12 +206,15 @@ void Neighbours<D>::refresh(T* a, bool antisymmetric) const {
   const int ng = n_ghost();
   T* out = a + n_;
   const GhostSource* gs = ghosts_.data();
-#pragma omp parallel for schedule(static) if (ng > 8192)
-  for (int g = 0; g < ng; ++g) {
-    const std::uint32_t m = gs[g].mirror;
-    const bool negate = antisymmetric && (__builtin_popcount(m) & 1);
-    out[g] = detail::ghost_value(a[gs[g].src], m, negate);
-  }
+  if (ng == 0) return;
+  parallel_run(ng > 8192, [&] {
+#pragma omp for schedule(static) nowait
+    for (int g = 0; g < ng; ++g) {
+      const std::uint32_t m = gs[g].mirror;
+      const bool negate = antisymmetric && (__builtin_popcount(m) & 1);
+      out[g] = detail::ghost_value(a[gs[g].src], m, negate);
+    }
+  });
 }
 
 }  // namespace nrt

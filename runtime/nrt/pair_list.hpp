@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "nrt/pair_list_simd.hpp"
+#include "nrt/parallel.hpp"
 #include "nrt/tensor.hpp"
 
 namespace nrt {
@@ -94,15 +95,19 @@ class PairList {
     resize_exact(begin_, static_cast<std::size_t>(n) + 1, 0);
     int* off = begin_.data();
     off[0] = 0;
-#pragma omp parallel for schedule(static) if (n > 4096)
-    for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_);
+    parallel_run(n > 4096, [&] {
+#pragma omp for schedule(static) nowait
+      for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_);
+    });
     for (int i = 0; i < n; ++i) off[i + 1] += off[i];
     const std::size_t total = static_cast<std::size_t>(off[n]);
     resize_exact(index_, total, total / 16);
     int* idx = index_.data();
-#pragma omp parallel for schedule(static) if (n > 4096)
-    for (int i = 0; i < n; ++i)
-      fill_packed(nb, r, i, reach2, self_, idx + off[i], off[i + 1] - off[i]);
+    parallel_run(n > 4096, [&] {
+#pragma omp for schedule(static) nowait
+      for (int i = 0; i < n; ++i)
+        fill_packed(nb, r, i, reach2, self_, idx + off[i], off[i + 1] - off[i]);
+    });
   }
 
   /// The one-pass build over chunks of `chunk` particles, each writing from a start sized by the
@@ -120,24 +125,25 @@ class PairList {
     resize_exact(index_, start[chunks], 0);
     int* idx = index_.data();
     int* cnt = begin_.data() + 1;  // counts first, offsets after the pass
-    int overflow = 0;
-#pragma omp parallel for schedule(static) reduction(| : overflow) if (n > 4096)
-    for (int t = 0; t < chunks; ++t) {
-      const int a = t * chunk, b = std::min(n, a + chunk);
-      int* out = idx + start[t];
-      const int room = static_cast<int>(start[t + 1] - start[t]);
-      int used = 0;
-      for (int i = a; i < b; ++i) {
-        const int c = fill_bounded(nb, r, i, reach2, self_, out + used, room - used);
-        cnt[i] = c;
-        used += c;
-        if (used > room) {
-          overflow = 1;
-          break;
+    const unsigned overflow = parallel_or(n > 4096, [&](unsigned& over) {
+#pragma omp for schedule(static) nowait
+      for (int t = 0; t < chunks; ++t) {
+        const int a = t * chunk, b = std::min(n, a + chunk);
+        int* out = idx + start[t];
+        const int room = static_cast<int>(start[t + 1] - start[t]);
+        int used = 0;
+        for (int i = a; i < b; ++i) {
+          const int c = fill_bounded(nb, r, i, reach2, self_, out + used, room - used);
+          cnt[i] = c;
+          used += c;
+          if (used > room) {
+            over = 1u;
+            break;
+          }
         }
       }
-    }
-    if (overflow != 0) {
+    });
+    if (overflow != 0u) {
       if (slack_shift_ > 3) --slack_shift_;  // more room next time: 1/8 instead of 1/16
       return false;
     }

@@ -3,10 +3,14 @@
 ///
 /// Thresholds below which a loop runs serially (an OpenMP fork/join costs microseconds, and much
 /// more on an oversubscribed machine). Generated loops write
-///   #pragma omp parallel for schedule(static) if (n > nrt::parallel_min)     (per particle)
+///   unsigned failed = nrt::parallel_or(n > nrt::parallel_min, [&](unsigned& bad) {
+///   #pragma omp for schedule(static) nowait                                  (per particle)
+///     for (int i = 0; i < n; ++i) { ... bad |= ...; }
+///   });
 ///   nrt::Chunks chunks(n);                                                    (pair passes)
-///   #pragma omp parallel if (n > nrt::parallel_min_pair)
-///   chunks.run([&](const int i_begin, const int i_end) { for (int i = i_begin; ...) ... });
+///   unsigned failed = nrt::parallel_or(n > nrt::parallel_min_pair, [&](unsigned& bad) {
+///     chunks.run([&](const int i_begin, const int i_end) { for (int i = i_begin; ...) ... });
+///   });
 /// Results never depend on this choice: every loop writes only its own particle's entries and
 /// reductions use fixed chunks.
 #include <algorithm>
@@ -25,6 +29,41 @@ namespace nrt {
 #endif
 inline constexpr int parallel_min = NRT_PARALLEL_MIN;
 inline constexpr int parallel_min_pair = NRT_PARALLEL_MIN_PAIR;
+
+/// Runs f(flags) on a team of threads when `parallel` holds and more than one thread may run,
+/// else once on the calling thread without entering OpenMP at all. (`#pragma omp parallel
+/// if (false)` still builds and frees a team of one in libgomp: 2.2 µs per loop against 0.06 µs
+/// this way, measured here; the 1165-particle evacuation case paid it for a dozen loops a step.)
+/// Needs: f's loop is an orphaned `#pragma omp for` (it shares the team's iterations, or runs
+/// all of them outside a team) or nrt::Chunks::run. Guarantees: f's `unsigned&` is its thread's
+/// own flag word, starting at 0; the result ORs them.
+template <class F>
+unsigned parallel_or(bool parallel, F&& f) {
+  unsigned all = 0;
+#ifdef _OPENMP
+  if (parallel && omp_get_max_threads() > 1) {
+#pragma omp parallel reduction(| : all)
+    f(all);
+    return all;
+  }
+#endif
+  f(all);
+  return all;
+}
+
+/// parallel_or without flags: f() on a team when `parallel` holds and threads are available,
+/// else on the calling thread outside OpenMP.
+template <class F>
+void parallel_run(bool parallel, F&& f) {
+#ifdef _OPENMP
+  if (parallel && omp_get_max_threads() > 1) {
+#pragma omp parallel
+    f();
+    return;
+  }
+#endif
+  f();
+}
 
 /// The schedule of a pair pass: [0, n) in chunks. Each thread first runs, in order, the chunks
 /// of the block that `schedule(static)` gives it in the per-particle loops, so the sums it

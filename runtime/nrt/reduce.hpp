@@ -38,13 +38,15 @@ T reduce_chunks(int n, T init, F&& f, Op op) {
     return acc;
   }
   T* part = reduce_scratch<T>(chunks);
-#pragma omp parallel for schedule(static) if (n > parallel_min)
-  for (int c = 0; c < chunks; ++c) {
-    const int end = c == chunks - 1 ? n : (c + 1) * reduce_chunk;
-    T acc = init;
-    for (int i = c * reduce_chunk; i < end; ++i) acc = op(acc, f(i));
-    part[c] = acc;
-  }
+  parallel_run(n > parallel_min, [&] {
+#pragma omp for schedule(static) nowait
+    for (int c = 0; c < chunks; ++c) {
+      const int end = c == chunks - 1 ? n : (c + 1) * reduce_chunk;
+      T acc = init;
+      for (int i = c * reduce_chunk; i < end; ++i) acc = op(acc, f(i));
+      part[c] = acc;
+    }
+  });
   T acc = part[0];
   for (int c = 1; c < chunks; ++c) acc = op(acc, part[c]);
   return acc;

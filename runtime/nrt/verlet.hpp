@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "nrt/pair_list.hpp"
+#include "nrt/parallel.hpp"
 #include "nrt/tensor.hpp"
 
 namespace nrt {
@@ -98,13 +99,14 @@ class VerletList {
     const int n = s.n;
     const Vec<D>* x = r.data();
     const Vec<D>* x0 = ref.data();
-    int far = 0;
-#pragma omp parallel for schedule(static) reduction(+ : far) if (n > 8192)
-    for (int i = 0; i < n; ++i) {
-      const Vec<D> d = x[i] - x0[i];
-      far += dot(d, d) < limit ? 0 : 1;  // NaN reference: far
-    }
-    return far == 0;
+    const unsigned far = parallel_or(n > 8192, [&](unsigned& out) {
+#pragma omp for schedule(static) nowait
+      for (int i = 0; i < n; ++i) {
+        const Vec<D> d = x[i] - x0[i];
+        out |= dot(d, d) < limit ? 0u : 1u;  // NaN reference: far
+      }
+    });
+    return far == 0u;
   }
 
   PairList list_;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "nrt/check.hpp"
+#include "nrt/parallel.hpp"
 #include "nrt/state_base.hpp"
 
 namespace nrt {
@@ -105,17 +106,16 @@ void StateBase::permute_arrays(const int* perm, int begin, int end) {
                   PermRange{perm, begin, count}, nullptr, permute_scratch_.data());
     return;
   }
-#pragma omp parallel if (count > 16384)
-  {
+  parallel_run(count > 16384, [&] {
     std::vector<std::uint64_t> done(words);
-#pragma omp for schedule(dynamic, 1)
+#pragma omp for schedule(dynamic, 1) nowait
     for (int k = 0; k < na; ++k) {
       std::fill(done.begin(), done.end(), 0);
       ArrayRef& a = arrays[k];
       permute_any(a.elem_size, static_cast<unsigned char*>(a.data(a.vec)),
                   PermRange{perm, begin, count}, done.data());
     }
-  }
+  });
 }
 
 void StateBase::compact_arrays(const std::uint8_t* keep, int kept) {

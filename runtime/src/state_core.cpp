@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "nrt/io.hpp"
+#include "nrt/parallel.hpp"
 #include "nrt/state.hpp"
 
 namespace nrt {
@@ -24,19 +25,22 @@ void StateCore<D>::moved() {
   const double t0 = profiling ? wall_seconds() : 0.0;
   const Domain<D>& dom = info_.domain;
   keep_.resize(n);
-  int lost = 0;
   Vec<D>* r = positions();
   std::uint8_t* keep = keep_.data();
   const int count = n;
-#pragma omp parallel for schedule(static) reduction(+ : lost) if (count > 4096)
-  for (int i = 0; i < count; ++i) {
-    const bool gone = confine(dom, r[i]) == Confined::removed;
-    keep[i] = gone ? 0 : 1;
-    lost += gone ? 1 : 0;
-  }
-  if (lost > 0) {
+  const unsigned lost = parallel_or(count > 4096, [&](unsigned& any) {
+#pragma omp for schedule(static) nowait
+    for (int i = 0; i < count; ++i) {
+      const bool gone = confine(dom, r[i]) == Confined::removed;
+      keep[i] = gone ? 0 : 1;
+      any |= gone ? 1u : 0u;
+    }
+  });
+  if (lost != 0u) {
+    int kept = 0;
+    for (int i = 0; i < count; ++i) kept += keep[i];
     resize_arrays(n);
-    compact_arrays(keep, n - lost);
+    compact_arrays(keep, kept);
   }
   stale = true;
   if (profiling) profile.moved += wall_seconds() - t0;

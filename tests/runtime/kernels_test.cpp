@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <string>
 
 #include "nrt/kernels.hpp"
 
@@ -32,6 +33,33 @@ double integral(double R) {
   return sum;
 }
 
+/// dw_over_d(d) * d = dw(d) to rounding (4e-15 relative) inside the support, 0 beyond it, and
+/// at d = 0 the limit of dw/d (within 1e-6 of its value at d = 1e-7 R) where it is finite.
+template <template <int> class K>
+void check_over_d(const char* name) {
+  for (double R : {1.0, 0.37})
+    for (double q : {1e-3, 0.05, 0.2, 0.31, 0.45, 0.5, 0.58, 0.72, 0.9, 0.999}) {
+      const double d = q * R;
+      const double a = K<2>::dw_over_d(d, R) * d, b = K<2>::dw(d, R);
+      EXPECT_NEAR(a, b, 4e-15 * std::abs(b)) << name << " 2-D, d = " << d << ", R = " << R;
+      EXPECT_NEAR(K<3>::dw_over_d(d, R) * d, K<3>::dw(d, R), 4e-15 * std::abs(K<3>::dw(d, R)))
+          << name << " 3-D";
+      EXPECT_NEAR(K<1>::dw_over_d(d, R) * d, K<1>::dw(d, R), 4e-15 * std::abs(K<1>::dw(d, R)))
+          << name << " 1-D";
+    }
+  EXPECT_EQ(K<2>::dw_over_d(1.0, 1.0), 0.0) << name;
+  EXPECT_EQ(K<2>::dw_over_d(1.5, 1.0), 0.0) << name;
+  const double at0 = K<3>::dw_over_d(0.0, 0.8), near0 = K<3>::dw_over_d(0.8e-7, 0.8);
+  EXPECT_TRUE(std::isfinite(at0)) << name;
+  const std::string n = name;
+  if (n == "quadratic" || n == "cone") {
+    EXPECT_EQ(at0, 0.0) << name << ": dW/dd does not vanish at 0; the limit is infinite";
+  } else if (n != "tophat") {
+    EXPECT_LT(at0, 0.0) << name;
+    EXPECT_NEAR(at0, near0, 1e-6 * std::abs(near0)) << name << ": the limit at d = 0";
+  }
+}
+
 template <template <int> class K>
 void check_family(const char* name) {
   for (double R : {1.0, 0.37}) {
@@ -52,6 +80,7 @@ void check_family(const char* name) {
     const double fd1 = (K<1>::w(d * 0.5 + h, 0.5) - K<1>::w(d * 0.5 - h, 0.5)) / (2 * h);
     EXPECT_NEAR(K<1>::dw(d * 0.5, 0.5), fd1, 1e-6 * (1.0 + std::abs(fd1))) << name;
   }
+  check_over_d<K>(name);
 }
 
 TEST(Kernels, Quadratic) {

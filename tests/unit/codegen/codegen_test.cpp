@@ -119,7 +119,9 @@ TEST(Codegen, SkeletonBannerAndNames) {
   EXPECT_THAT(
       cpp,
       HasSubstr("int main(int argc, char** argv) { return nrt::run_case<Case>(argc, argv); }"));
-  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(static) reduction(| : bad)"));
+  EXPECT_THAT(cpp,
+              HasSubstr("unsigned failed = nrt::parallel_or(n > nrt::parallel_min, [&](unsigned& "
+                        "bad) {\n#pragma omp for schedule(static) nowait\n"));
   EXPECT_THAT(cpp, HasSubstr("const auto& nb = s.neighbours();"));
   EXPECT_THAT(cpp, HasSubstr("s.refresh(P.f_int);"));
   EXPECT_THAT(cpp, HasSubstr("S.b_c[i] = v;"));  // c reads itself at j: buffered
@@ -201,15 +203,19 @@ TEST(Codegen, ParallelLoopsHaveThresholdsAndPairPassesBalanceLoad) {
   build_case(f);
   const std::string cpp = f.generate();
   EXPECT_THAT(cpp, HasSubstr("nrt::Chunks chunks(n);"));  // own static block first, then help
-  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel reduction(| : bad) "
-                             "if (n > nrt::parallel_min_pair)\n"
-                             "    chunks.run([&](const int i_begin, const int i_end) {\n"
-                             "      for (int i = i_begin; i < i_end; ++i) {"));
-  EXPECT_THAT(cpp, HasSubstr("#pragma omp parallel for schedule(static) reduction(| : bad) "
-                             "if (n > nrt::parallel_min)"));
+  EXPECT_THAT(cpp, HasSubstr("unsigned failed = nrt::parallel_or(n > nrt::parallel_min_pair, "
+                             "[&](unsigned& bad) {\n"
+                             "      chunks.run([&](const int i_begin, const int i_end) {\n"
+                             "        for (int i = i_begin; i < i_end; ++i) {"));
+  EXPECT_THAT(cpp, HasSubstr("unsigned failed = nrt::parallel_or(n > nrt::parallel_min, "));
   EXPECT_THAT(cpp, HasSubstr("schedule(static) if (s.n > nrt::parallel_min)"));  // create()
-  // Every parallel loop has an if clause.
-  EXPECT_EQ(count_of(cpp, "#pragma omp parallel"), count_of(cpp, "nrt::parallel_min"));
+  // The step's loops run in nrt::parallel_or / parallel_run (a team only above the threshold,
+  // no OpenMP call below it): each one's `omp for` or chunks.run sits in one of them; the only
+  // `omp parallel` left is create()'s, with an if clause.
+  EXPECT_EQ(count_of(cpp, "#pragma omp for schedule(static) nowait") + count_of(cpp, "chunks.run("),
+            count_of(cpp, "nrt::parallel_or(") + count_of(cpp, "nrt::parallel_run("));
+  EXPECT_GE(count_of(cpp, "nrt::parallel_or("), 2u);
+  EXPECT_EQ(count_of(cpp, "#pragma omp parallel"), count_of(cpp, "if (s.n > nrt::parallel_min)"));
 }
 
 TEST(Codegen, RepeatedSubexpressionsOfAnEquationAreComputedOnce) {

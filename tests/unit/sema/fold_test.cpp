@@ -42,12 +42,17 @@ TEST(Fold, ConstsFold) {
 TEST(Fold, KernelCallsFoldWithTheRuntimeFormulas) {
   auto a = analyze_text(
       case_2d("const w = kernel(cubic, 0, 0.2)\nconst dw = kernel_deriv(Wp52220, 0.05, 0.2)\n"
-              "field s = w + dw\nstep {\n  s = s\n}\n"));
+              "const f = kernel_deriv_over_d(wendland_c2, 0.05, 0.2)\n"
+              "field s = w + dw + f\nstep {\n  s = s\n}\n"));
   ASSERT_TRUE(a->ok) << a->render();
   EXPECT_DOUBLE_EQ(value_of(*a, "w"), sema::kernel_value({sema::KernelFamily::cubic, 2}, 0, 0.2));
   EXPECT_DOUBLE_EQ(value_of(*a, "dw"),
                    sema::kernel_derivative({sema::KernelFamily::wendland_c2, 2}, 0.05, 0.2));
   EXPECT_GT(value_of(*a, "w"), 0);
+  // (dW/dd) / d: the derivative over the distance, from the runtime's dw_over_d.
+  EXPECT_DOUBLE_EQ(value_of(*a, "f"),
+                   sema::kernel_derivative_over_d({sema::KernelFamily::wendland_c2, 2}, 0.05, 0.2));
+  EXPECT_NEAR(value_of(*a, "f") * 0.05, value_of(*a, "dw"), 1e-12 * std::abs(value_of(*a, "dw")));
 }
 
 TEST(Fold, ParamsKeepTheirDefaultAndStayRunTimeValues) {
