@@ -87,7 +87,7 @@ class PairList {
   }
 
  private:
-  static constexpr int chunk = 2048;  ///< particles per region of the one-pass build
+  static constexpr int chunk = 512;  ///< particles per region of the one-pass build
 
   /// The two-pass build: counts, offsets, then the entries at their offsets.
   template <class NB, class V>
@@ -95,7 +95,7 @@ class PairList {
     resize_exact(begin_, static_cast<std::size_t>(n) + 1, 0);
     int* off = begin_.data();
     off[0] = 0;
-    parallel_run(n > 4096, [&] {
+    parallel_run(n > parallel_min_pair, [&] {
 #pragma omp for schedule(static) nowait
       for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_);
     });
@@ -103,7 +103,7 @@ class PairList {
     const std::size_t total = static_cast<std::size_t>(off[n]);
     resize_exact(index_, total, total / 16);
     int* idx = index_.data();
-    parallel_run(n > 4096, [&] {
+    parallel_run(n > parallel_min_pair, [&] {
 #pragma omp for schedule(static) nowait
       for (int i = 0; i < n; ++i)
         fill_packed(nb, r, i, reach2, self_, idx + off[i], off[i + 1] - off[i]);
@@ -125,23 +125,28 @@ class PairList {
     resize_exact(index_, start[chunks], 0);
     int* idx = index_.data();
     int* cnt = begin_.data() + 1;  // counts first, offsets after the pass
-    const unsigned overflow = parallel_or(n > 4096, [&](unsigned& over) {
-#pragma omp for schedule(static) nowait
-      for (int t = 0; t < chunks; ++t) {
-        const int a = t * chunk, b = std::min(n, a + chunk);
-        int* out = idx + start[t];
-        const int room = static_cast<int>(start[t + 1] - start[t]);
-        int used = 0;
-        for (int i = a; i < b; ++i) {
-          const int c = fill_bounded(nb, r, i, reach2, self_, out + used, room - used);
-          cnt[i] = c;
-          used += c;
-          if (used > room) {
-            over = 1u;
-            break;
+    // The regions in nrt::Chunks: each thread first builds its own static block's (the
+    // particles it then takes first in the pair passes), then helps with the others' (a
+    // denser half of the domain no longer holds up the build).
+    Chunks work(chunks, 1);
+    const unsigned overflow = parallel_or(n > parallel_min_pair, [&](unsigned& over) {
+      work.run([&](const int t_begin, const int t_end) {
+        for (int t = t_begin; t < t_end; ++t) {
+          const int a = t * chunk, b = std::min(n, a + chunk);
+          int* out = idx + start[t];
+          const int room = static_cast<int>(start[t + 1] - start[t]);
+          int used = 0;
+          for (int i = a; i < b; ++i) {
+            const int c = fill_bounded(nb, r, i, reach2, self_, out + used, room - used);
+            cnt[i] = c;
+            used += c;
+            if (used > room) {
+              over = 1u;
+              break;
+            }
           }
         }
-      }
+      });
     });
     if (overflow != 0u) {
       if (slack_shift_ > 3) --slack_shift_;  // more room next time: 1/8 instead of 1/16

@@ -106,7 +106,7 @@ void StateBase::permute_arrays(const int* perm, int begin, int end) {
                   PermRange{perm, begin, count}, nullptr, permute_scratch_.data());
     return;
   }
-  parallel_run(count > 16384, [&] {
+  parallel_run(count > 4096, [&] {
     std::vector<std::uint64_t> done(words);
 #pragma omp for schedule(dynamic, 1) nowait
     for (int k = 0; k < na; ++k) {
