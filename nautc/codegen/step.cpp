@@ -212,7 +212,9 @@ class LoopWriter {
     const bool plain = loop_.kind == LoopKind::plain;
     if (!plain)
       w.line("nrt::Chunks chunks(n);  // own static block first, then what is left of the others'");
-    const std::string cond = plain ? "n > nrt::parallel_min" : "n > nrt::parallel_min_pair";
+    const std::string cond = plain                           ? "n > nrt::parallel_min"
+                             : loop_.kind == LoopKind::cells ? "n > nrt::parallel_min_cells"
+                                                             : "n > nrt::parallel_min_pair";
     if (loop_.body.empty()) {
       w.open("nrt::parallel_run(" + cond + ", [&] {");
     } else {

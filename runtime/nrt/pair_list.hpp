@@ -95,7 +95,7 @@ class PairList {
     resize_exact(begin_, static_cast<std::size_t>(n) + 1, 0);
     int* off = begin_.data();
     off[0] = 0;
-    parallel_run(n > parallel_min_pair, [&] {
+    parallel_run(n > parallel_min_cells, [&] {
 #pragma omp for schedule(static) nowait
       for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_);
     });
@@ -103,7 +103,7 @@ class PairList {
     const std::size_t total = static_cast<std::size_t>(off[n]);
     resize_exact(index_, total, total / 16);
     int* idx = index_.data();
-    parallel_run(n > parallel_min_pair, [&] {
+    parallel_run(n > parallel_min_cells, [&] {
 #pragma omp for schedule(static) nowait
       for (int i = 0; i < n; ++i)
         fill_packed(nb, r, i, reach2, self_, idx + off[i], off[i + 1] - off[i]);
@@ -129,7 +129,7 @@ class PairList {
     // particles it then takes first in the pair passes), then helps with the others' (a
     // denser half of the domain no longer holds up the build).
     Chunks work(chunks, 1);
-    const unsigned overflow = parallel_or(n > parallel_min_pair, [&](unsigned& over) {
+    const unsigned overflow = parallel_or(n > parallel_min_cells, [&](unsigned& over) {
       work.run([&](const int t_begin, const int t_end) {
         for (int t = t_begin; t < t_end; ++t) {
           const int a = t * chunk, b = std::min(n, a + chunk);

@@ -8,7 +8,7 @@
 ///     for (int i = 0; i < n; ++i) { ... bad |= ...; }
 ///   });
 ///   nrt::Chunks chunks(n);                                                    (pair passes)
-///   unsigned failed = nrt::parallel_or(n > nrt::parallel_min_pair, [&](unsigned& bad) {
+///   unsigned failed = nrt::parallel_or(n > nrt::parallel_min_cells, [&](unsigned& bad) {
 ///     chunks.run([&](const int i_begin, const int i_end) { for (int i = i_begin; ...) ... });
 ///   });
 /// Results never depend on this choice: every loop writes only its own particle's entries and
@@ -24,11 +24,18 @@ namespace nrt {
 #ifndef NRT_PARALLEL_MIN  // tests build variants with -DNRT_PARALLEL_MIN=0 to force threads
 #define NRT_PARALLEL_MIN 4096
 #endif
-#ifndef NRT_PARALLEL_MIN_PAIR
+#ifndef NRT_PARALLEL_MIN_PAIR  // all-pairs passes (O(n) work per particle)
 #define NRT_PARALLEL_MIN_PAIR 256
+#endif
+// Neighbour passes and pair-list builds: the 567-particle particle damper took 0.41 s on two
+// threads against 0.32 s on one with 256 here (each pass wakes the sleeping second thread,
+// GOMP_SPINCOUNT=1000), 0.32 s on both with 1024; the 1,165-particle evacuation still gains.
+#ifndef NRT_PARALLEL_MIN_CELLS
+#define NRT_PARALLEL_MIN_CELLS 1024
 #endif
 inline constexpr int parallel_min = NRT_PARALLEL_MIN;
 inline constexpr int parallel_min_pair = NRT_PARALLEL_MIN_PAIR;
+inline constexpr int parallel_min_cells = NRT_PARALLEL_MIN_CELLS;
 
 /// Runs f(flags) on a team of threads when `parallel` holds and more than one thread may run,
 /// else once on the calling thread without entering OpenMP at all. (`#pragma omp parallel

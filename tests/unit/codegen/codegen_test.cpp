@@ -203,7 +203,7 @@ TEST(Codegen, ParallelLoopsHaveThresholdsAndPairPassesBalanceLoad) {
   build_case(f);
   const std::string cpp = f.generate();
   EXPECT_THAT(cpp, HasSubstr("nrt::Chunks chunks(n);"));  // own static block first, then help
-  EXPECT_THAT(cpp, HasSubstr("unsigned failed = nrt::parallel_or(n > nrt::parallel_min_pair, "
+  EXPECT_THAT(cpp, HasSubstr("unsigned failed = nrt::parallel_or(n > nrt::parallel_min_cells, "
                              "[&](unsigned& bad) {\n"
                              "      chunks.run([&](const int i_begin, const int i_end) {\n"
                              "        for (int i = i_begin; i < i_end; ++i) {"));
