@@ -206,7 +206,6 @@ void Neighbours<D>::refresh(T* a, bool antisymmetric) const {
   const int ng = n_ghost();
   T* out = a + n_;
   const GhostSource* gs = ghosts_.data();
-  if (ng == 0) return;
   parallel_run(ng > 8192, [&] {
 #pragma omp for schedule(static) nowait
     for (int g = 0; g < ng; ++g) {

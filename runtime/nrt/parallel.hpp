@@ -62,14 +62,7 @@ unsigned parallel_or(bool parallel, F&& f) {
 /// else on the calling thread outside OpenMP.
 template <class F>
 void parallel_run(bool parallel, F&& f) {
-#ifdef _OPENMP
-  if (parallel && omp_get_max_threads() > 1) {
-#pragma omp parallel
-    f();
-    return;
-  }
-#endif
-  f();
+  (void)parallel_or(parallel, [&](unsigned&) { f(); });
 }
 
 /// The schedule of a pair pass: [0, n) in chunks. Each thread first runs, in order, the chunks
