@@ -76,6 +76,13 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
 void emit_half_pass(Gen& g, const lower::Loop& loop, const std::vector<lower::Parity>& parity);
 /// In the tail loop after emit_half_pass: each sum's value at i, `s<id>` (and its stored copy).
 void emit_half_values(Gen& g, const lower::Loop& loop);
+/// The parities of a neighbour loop that visits each pair once (nrt/half_cells.hpp): the case
+/// keeps a Verlet list, --no-half is not given and lower::half_cells_parities proves every sum;
+/// else empty (half.cpp).
+std::vector<lower::Parity> cell_half_parities(const Gen& g, const lower::Loop& loop);
+/// True when every neighbour pass of the step visits each pair once: the Verlet list then holds
+/// only the entries j > i (half.cpp).
+bool verlet_half(const Gen& g);
 /// The invariants of `loop`: none for plain and all-pairs loops or when
 /// CodegenOptions::pair_invariants is off. The passes share the Scratch arrays (each recomputes
 /// them): `t<d|v|m><k>`, the k-th of its type (double, V, M) in the pass.
@@ -85,6 +92,12 @@ const std::vector<PairInvariant>& pair_invariants(const Gen& g, const lower::Loo
 /// pass's refreshes), and their `local` pointers; returns the emitter's replacements (both
 /// ends' texts → `local[j]` / `local[i]`) for the pair bodies.
 Cse emit_pair_invariants(Gen& g, const std::vector<PairInvariant>& inv);
+/// How a neighbour pass finds its candidates: scanning the 27 cells around i, or reading the
+/// step's pair list (nrt/pair_list.hpp), which the first pass of a group builds.
+enum class ListUse : std::uint8_t { cells, build, read };
+/// For every stage: the neighbour passes that run between two position updates share one pair
+/// list when there are two or more of them (scratch.cpp).
+std::vector<ListUse> plan_pair_lists(const lower::LoopProgram& lp);
 /// A global equation of the step: `G.x = …;` with its finite (and, for dt, positive) check
 /// (globals.cpp).
 void write_global(Gen& g, const lower::GlobalSet& gs);

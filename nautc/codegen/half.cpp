@@ -91,4 +91,21 @@ void emit_half_values(Gen& g, const lower::Loop& loop) {
   }
 }
 
+std::vector<Parity> cell_half_parities(const Gen& g, const lower::Loop& loop) {
+  if (!g.opt.half || loop.kind != lower::LoopKind::cells || verlet_reach(g).empty()) return {};
+  return lower::half_cells_parities(g.p, loop);
+}
+
+bool verlet_half(const Gen& g) {
+  if (verlet_reach(g).empty()) return false;
+  bool any = false;
+  for (const auto& st : g.lp.stages) {
+    const auto* l = std::get_if<lower::Loop>(&st);
+    if (!l || l->kind != lower::LoopKind::cells) continue;
+    if (cell_half_parities(g, *l).empty()) return false;
+    any = true;
+  }
+  return any;
+}
+
 }  // namespace naut::codegen

@@ -71,38 +71,6 @@ std::string zero_of(const Gen& g, const Type& t) {
   return t.shape == Shape::scalar ? "0.0" : g.ex.value_type(t) + "{}";
 }
 
-/// How a neighbour pass finds its candidates: scanning the 27 cells around i, or reading the
-/// step's pair list (nrt/pair_list.hpp), which the first pass of a group builds.
-enum class ListUse : std::uint8_t { cells, build, read };
-
-/// For every stage: the neighbour passes that run between two position updates share one pair
-/// list when there are two or more of them (one pass alone gains nothing from a list). Without
-/// fusion (the reference form, one pass per pair sum) every pass scans its own cells.
-std::vector<ListUse> plan_pair_lists(const lower::LoopProgram& lp) {
-  std::vector<ListUse> use(lp.stages.size(), ListUse::cells);
-  if (!lp.fused) return use;
-  std::vector<std::size_t> group;
-  auto flush = [&] {
-    if (group.size() >= 2)
-      for (std::size_t k = 0; k < group.size(); ++k)
-        use[group[k]] = k == 0 ? ListUse::build : ListUse::read;
-    group.clear();
-  };
-  for (std::size_t k = 0; k < lp.stages.size(); ++k) {
-    if (std::holds_alternative<lower::Rebuild>(lp.stages[k])) flush();
-    const auto* l = std::get_if<Loop>(&lp.stages[k]);
-    if (l && l->kind == LoopKind::cells) group.push_back(k);
-  }
-  flush();
-  return use;
-}
-
-bool uses_pair_list(const lower::LoopProgram& lp) {
-  for (ListUse u : plan_pair_lists(lp))
-    if (u != ListUse::cells) return true;
-  return false;
-}
-
 /// Emits one Loop stage.
 class LoopWriter {
  public:
@@ -138,6 +106,8 @@ class LoopWriter {
     for (const auto& s : loop_.sums) split_ = split_ && !inst(s).including_self;
     half_ = split_ && g_.opt.half ? lower::half_loop_parities(g_.p, loop_)
                                   : std::vector<lower::Parity>{};
+    cell_half_ = verlet_ && !ring_ ? cell_half_parities(g_, loop_) : std::vector<lower::Parity>{};
+    half_list_ = verlet_ && verlet_half(g_);
     d2_ = tests_on_d2(g_.p, loop_);
     w.blank();
     w.line(header());
@@ -145,9 +115,9 @@ class LoopWriter {
     prologue();
     if (ring_) ring();
     if (!half_.empty()) emit_half_pass(g_, loop_, half_);  // half.cpp
+    if (!cell_half_.empty()) half_cells_pass();
     open_particles();
-    if (!loop_.sums.empty())
-      ring_ ? ring_values() : half_.empty() ? sums() : emit_half_values(g_, loop_);
+    if (!loop_.sums.empty()) values();
     for (std::size_t k = 0; k < loop_.body.size(); ++k) tail(loop_.body[k], k);
     w.close();
     if (loop_.kind != LoopKind::plain) w.close("});");
@@ -156,6 +126,47 @@ class LoopWriter {
       w.line("if (!L.complete()) L.build(nb, P.r.data(), n, list_reach2);  // a particle had more");
     epilogue();
     w.close();
+  }
+
+  /// The sums at i: accumulated here, or read from the arrays of the pass before the loop.
+  void values() {
+    if (ring_) return ring_values();
+    if (!half_.empty()) return emit_half_values(g_, loop_);
+    if (cell_half_.empty()) return sums();
+    for (const auto& s : loop_.sums) {
+      g_.w.line(fmt::format("const {} {} = H{}[i];", g_.ex.value_type(s.type),
+                            g_.ex.sum_local(s.id), s.id));
+      if (s.stored)
+        g_.w.line(fmt::format("{}[i] = {};", g_.ex.sum_array(s.id), g_.ex.sum_local(s.id)));
+    }
+  }
+
+  /// A neighbour pass visiting each pair once (nrt/half_cells.hpp): the sums' arrays H<id>,
+  /// zeroed, then every i adds its terms to itself and, with their signs, to its partners j > i.
+  void half_cells_pass() {
+    Writer& w = g_.w;
+    w.line("// each pair of particles once: the term goes to i and, by its symmetry, +term or");
+    w.line("// -term to j (nrt/half_cells.hpp: blocks in a fixed order, the same on any thread");
+    w.line("// count); the equations follow in a loop of their own");
+    for (std::size_t k = 0; k < loop_.sums.size(); ++k) {
+      const auto& s = loop_.sums[k];
+      w.line(fmt::format(
+          "nrt::zero_sums(S.h{}, n);  // {}: {}", s.id,
+          comment_text(inst(s).call ? inst(s).call->callee : "pair"),
+          cell_half_[k] == lower::Parity::antisymmetric ? "antisymmetric" : "symmetric"));
+      w.line(fmt::format("{0}* const H{1} = S.h{1}.data();", g_.ex.value_type(s.type), s.id));
+    }
+    w.open("nrt::half_cells(L, n, [&](const int i) {");
+    std::vector<const lower::PairSum*> all;
+    for (const auto& s : loop_.sums) {
+      all.push_back(&s);
+      w.line(fmt::format("{} {} = {};", g_.ex.value_type(s.type), g_.ex.sum_local(s.id),
+                         zero_of(g_, s.type)));
+    }
+    candidates(all);
+    for (const auto& s : loop_.sums)
+      w.line(fmt::format("H{}[i] += {};", s.id, g_.ex.sum_local(s.id)));
+    w.close("});");
   }
 
   /// MPI: the ring pass. Every rank's block of r and one scalar visits every rank; each sum
@@ -240,7 +251,7 @@ class LoopWriter {
     std::string h = fmt::format("// ---- loop {} ({}", number_, kind);
     if (!loop_.sums.empty())
       h += fmt::format(", {} pair sum{}", loop_.sums.size(), loop_.sums.size() > 1 ? "s" : "");
-    if (!half_.empty()) h += ", each pair once";
+    if (!half_.empty() || !cell_half_.empty()) h += ", each pair once";
     if (!lines.empty())
       h += "): " + comment_text(lines);
     else
@@ -256,11 +267,13 @@ class LoopWriter {
       w.line("s.neighbours();  // sort now: a later pass must not reorder the stored sums");
     if (loop_.kind == LoopKind::cells) {
       if (verlet_)
-        w.line(
-            verlet_self(g_)
-                ? "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max);  // kept or rebuilt"
-                : "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max, false);  // kept or "
-                  "rebuilt, without j == i");
+        w.line(half_list_ ? "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max, false, "
+                            "true);  // kept or rebuilt, only j > i"
+               : verlet_self(g_)
+                   ? "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max);  // kept or "
+                     "rebuilt"
+                   : "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max, false);  // kept "
+                     "or rebuilt, without j == i");
       w.line("const auto& nb = s.neighbours();");
       for (int f : loop_.refresh)
         w.line(fmt::format("s.refresh({}{});", g_.ex.field_array(f),
@@ -451,6 +464,9 @@ class LoopWriter {
     if (loop_.kind == LoopKind::cells && list_ == ListUse::read) {
       w.open("for (int k = L.begin(i), e = L.end(i); k < e; ++k) {");
       w.line("const int j = L.at(k);");
+      if (!cell_half_.empty() && !half_list_)
+        w.line(
+            "if (j <= i) continue;  // each pair once: the list also holds j < i for other passes");
     } else if (loop_.kind == LoopKind::cells) {
       if (list_ == ListUse::build) {
         w.line("int* const list_i = L.slots_of(i);");
@@ -535,8 +551,23 @@ class LoopWriter {
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
     for (const auto& l : in.lets) w.line(let_text(l));
-    w.line(accumulate(s, g_.ex.emit_as(*in.sum, s.type, c)) + ";");
+    add_term(s, g_.ex.emit_as(*in.sum, s.type, c), "");
     w.close();
+  }
+
+  /// The statement(s) adding one pair's term to its sum: `s0 += term;`, or in a pass that
+  /// visits each pair once, the term named, added to i and (signed) to a real j.
+  void add_term(const lower::PairSum& s, const std::string& term, const std::string& comment) {
+    Writer& w = g_.w;
+    if (cell_half_.empty()) return w.line(accumulate(s, term) + ";" + comment);
+    std::size_t k = 0;
+    while (k < loop_.sums.size() && loop_.sums[k].id != s.id) ++k;
+    assert(k < cell_half_.size() && "internal compiler error: a sum without its parity");
+    const std::string t = fmt::format("t{}", s.id);
+    w.line(fmt::format("const {} {} = {};{}", g_.ex.value_type(s.type), t, term, comment));
+    w.line(fmt::format("{} += {};", g_.ex.sum_local(s.id), t));
+    w.line(fmt::format("if (j < n) H{}[j] {}= {};  // a ghost's own row gives it its term", s.id,
+                       cell_half_[k] == lower::Parity::antisymmetric ? "-" : "+", t));
   }
 
   /// `s0 += term`, in a lane-split all-pairs pass `nrt::lane_add(s0_l, l, term)`, in the MPI
@@ -596,8 +627,8 @@ class LoopWriter {
       g_.line_directive(in.sum ? in.sum->range : SourceRange{});
       for (const auto& l : in.lets)
         if (done.insert(g_.ex.let(l.symbol)).second) w.line(let_text(l));
-      w.line(fmt::format("{};  // {}", accumulate(s, g_.ex.emit_as(*in.sum, s.type, c)),
-                         comment_text(in.call ? in.call->callee : "pair")));
+      add_term(s, g_.ex.emit_as(*in.sum, s.type, c),
+               "  // " + comment_text(in.call ? in.call->callee : "pair"));
     }
     w.close();
   }
@@ -684,56 +715,17 @@ class LoopWriter {
   bool d2_ = false;      ///< the radii are tested on d2 (tests_on_d2)
   bool lane_q_ = false;  ///< the split loop's pair body calls Q.qpow (nrt/rsqrt.hpp)
   bool ring_ = false;    ///< writing the MPI ring pass of an all-pairs loop
-  std::vector<lower::Parity> half_;      ///< each pair once (half.cpp): the sums' parities
-  int scalar_ = -1;                      ///< the ring: the scalar field sent with r (-1: none)
-  std::map<int, std::string> at_j_map_;  ///< the ring: symbol -> its array in the block
+  std::vector<lower::Parity> half_;       ///< each pair once (half.cpp): the sums' parities
+  std::vector<lower::Parity> cell_half_;  ///< a neighbour pass, each pair once: the parities
+  bool half_list_ = false;                ///< the Verlet list holds only j > i (verlet_half)
+  int scalar_ = -1;                       ///< the ring: the scalar field sent with r (-1: none)
+  std::map<int, std::string> at_j_map_;   ///< the ring: symbol -> its array in the block
   const std::map<int, std::string>* at_j_ = nullptr;
   const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums
   mutable Cse invariants_;  ///< this pass's pair invariants: term text -> `T<k>[j]` / `T<k>[i]`
 };
 
 }  // namespace
-
-void emit_scratch(Gen& g) {
-  if (!verlet_reach(g).empty()) {
-    emit_verlet_accessor(g);
-  } else if (uses_pair_list(g.lp)) {
-    g.w.blank();
-    g.w.line("// ---- the pair list shared by the neighbour passes between position updates");
-    g.w.open("nrt::PairList& pair_list() {");
-    g.w.line("static nrt::PairList L;");
-    g.w.line("return L;");
-    g.w.close();
-  }
-  if (!g.has_scratch()) return;
-  g.w.blank();
-  g.w.line(
-      "// ---- the step's scratch arrays: pair sums read after their pass, write buffers, pair");
-  g.w.line("// invariants");
-  g.w.open("struct Scratch {");
-  std::set<int> buffers;
-  std::set<std::string> invariants;
-  for (const auto& st : g.lp.stages) {
-    const auto* l = std::get_if<Loop>(&st);
-    if (!l) continue;
-    for (const auto& v : pair_invariants(g, *l))
-      if (invariants.insert(v.array).second)
-        g.w.line(fmt::format("std::vector<{}> {};  // a pair invariant, e.g. {}", v.type, v.array,
-                             comment_text(v.at_j)));
-    for (const auto& s : l->sums)
-      if (s.stored) g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
-    for (const auto& a : l->body)
-      if (a.buffered && buffers.insert(a.symbol).second)
-        g.w.line(fmt::format("std::vector<{}> {};", g.ex.value_type(a.type),
-                             g.ex.buffer(a.symbol).substr(2)));
-  }
-  g.w.close("};");
-  g.w.blank();
-  g.w.open("Scratch& scratch() {");
-  g.w.line("static Scratch S;");
-  g.w.line("return S;");
-  g.w.close();
-}
 
 void emit_step(Gen& g) {
   g.w.blank();

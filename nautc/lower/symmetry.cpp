@@ -387,4 +387,31 @@ std::vector<Parity> half_loop_parities(const ast::Program& program, const Loop& 
   return out;
 }
 
+namespace {
+
+/// True when the sum's radius is the same seen from i and from j.
+bool symmetric_radius(const ast::Program& program, const ast::PairInstance& in) {
+  if (in.within_kind == ast::WithinKind::cell) return true;
+  if (in.within_kind != ast::WithinKind::expr || !in.within) return false;
+  if (in.within->type.locality < Locality::per_particle) return true;
+  const Opt a = Canonical(program, in, false).of(*in.within);
+  const Opt b = Canonical(program, in, true).of(*in.within);
+  return a && b && a->body == b->body && a->sign == b->sign;
+}
+
+}  // namespace
+
+std::vector<Parity> half_cells_parities(const ast::Program& program, const Loop& loop) {
+  if (loop.kind != LoopKind::cells || loop.sums.empty() || loop.guard) return {};
+  std::vector<Parity> out;
+  for (const auto& s : loop.sums) {
+    const auto& in = program.pair_instances.at(s.instance);
+    if (s.guard || in.including_self || !symmetric_radius(program, in)) return {};
+    const Parity p = pair_parity(program, in);
+    if (p == Parity::unknown) return {};
+    out.push_back(p);
+  }
+  return out;
+}
+
 }  // namespace naut::lower

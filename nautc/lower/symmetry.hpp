@@ -18,6 +18,8 @@
 /// Needs: a checked Program (sema: types, symbols, fn expansions, pair instances).
 /// Guarantees: `half_loop_parities` returns, for an all-pairs loop whose every sum is proved
 /// and has no `including self`, one parity per sum (in Loop::sums order); else empty.
+/// `half_cells_parities` does the same for a neighbour loop (nrt/half_cells.hpp) whose sums
+/// are needed at every particle (no guard) and whose radii are the same from both ends.
 #include <vector>
 
 #include "lower/ir.hpp"
@@ -32,5 +34,10 @@ Parity pair_parity(const ast::Program& program, const ast::PairInstance& instanc
 /// One parity per sum of an all-pairs loop when the whole pass can visit each pair once
 /// (every sum `within all`, none `including self`, every summand proved); else empty.
 std::vector<Parity> half_loop_parities(const ast::Program& program, const Loop& loop);
+
+/// One parity per sum of a neighbour (`cells`) loop when it can visit each pair once: no loop
+/// or sum guard, no `including self`, every radius the cell, a constant or param, or a per-pair
+/// expression proved symmetric (`R[i] + R[j]`), and every summand proved; else empty.
+std::vector<Parity> half_cells_parities(const ast::Program& program, const Loop& loop);
 
 }  // namespace naut::lower

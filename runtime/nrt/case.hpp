@@ -5,6 +5,7 @@
 #include "nrt/check.hpp"
 #include "nrt/domain.hpp"
 #include "nrt/flavour.hpp"
+#include "nrt/half_cells.hpp"
 #include "nrt/half_pairs.hpp"
 #include "nrt/integrators.hpp"
 #include "nrt/kernels.hpp"

@@ -35,10 +35,14 @@ class PairList {
   /// count (+1/16; +1/8 after an overflow), and the regions are then moved together;
   /// otherwise, or when a region overflows, a counting pass sets the offsets and a second pass
   /// fills them. The entries are the same either way.
+  /// `half`: only the candidates j > i (each pair of real particles once, and every ghost:
+  /// nrt/half_cells.hpp); j == i is then never an entry.
   template <class NB, class V>
-  void build(const NB& nb, const V* r, int n, double reach2, bool self = true) {
-    const bool again = packed_ && n_ == n && !begin_.empty();
-    self_ = self;
+  void build(const NB& nb, const V* r, int n, double reach2, bool self = true, bool half = false) {
+    const bool again = packed_ && n_ == n && !begin_.empty() && half_ == half;
+    self_ = self && !half;
+    half_ = half;
+    span_ = -1;
     n_ = n;
     packed_ = true;
     std::vector<int>().swap(count_);  // only the recording layout uses it
@@ -79,6 +83,23 @@ class PairList {
   int slots() const { return slots_; }
   int count(int i) const { return end(i) - begin_[i]; }
   int size() const { return n_; }
+  /// Whether the list holds only j > i (build's `half`).
+  bool half() const { return half_; }
+  /// The largest j - i over the entries j of every i with i < j < n (real partners after i;
+  /// 0 when there are none), computed on the first call after a build. Half passes
+  /// (nrt/half_cells.hpp) cut the particles into blocks of more than this many.
+  int half_span() const {
+    if (span_ >= 0) return span_;
+    const int n = n_;
+    int span = 0;
+    for (int i = 0; i < n; ++i)  // serial: O(entries), once per build
+      for (int k = begin(i), e = end(i); k < e; ++k) {
+        const int j = index_[k];
+        span = std::max(span, j < n ? j - i : 0);
+      }
+    span_ = span;
+    return span;
+  }
   /// Passes over the cells the last build() took: 1 (one-pass) or 2 (counted; for tests).
   int passes() const { return passes_; }
   /// Bytes held (the entries' capacity, the offsets and the recording counts).
@@ -97,7 +118,7 @@ class PairList {
     off[0] = 0;
     parallel_run(n > parallel_min_cells, [&] {
 #pragma omp for schedule(static) nowait
-      for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_);
+      for (int i = 0; i < n; ++i) off[i + 1] = count_within(nb, r, i, reach2, self_, from(i));
     });
     for (int i = 0; i < n; ++i) off[i + 1] += off[i];
     const std::size_t total = static_cast<std::size_t>(off[n]);
@@ -106,7 +127,7 @@ class PairList {
     parallel_run(n > parallel_min_cells, [&] {
 #pragma omp for schedule(static) nowait
       for (int i = 0; i < n; ++i)
-        fill_packed(nb, r, i, reach2, self_, idx + off[i], off[i + 1] - off[i]);
+        fill_packed(nb, r, i, reach2, self_, from(i), idx + off[i], off[i + 1] - off[i]);
     });
   }
 
@@ -137,7 +158,7 @@ class PairList {
           const int room = static_cast<int>(start[t + 1] - start[t]);
           int used = 0;
           for (int i = a; i < b; ++i) {
-            const int c = fill_bounded(nb, r, i, reach2, self_, out + used, room - used);
+            const int c = fill_bounded(nb, r, i, reach2, self_, from(i), out + used, room - used);
             cnt[i] = c;
             used += c;
             if (used > room) {
@@ -164,17 +185,23 @@ class PairList {
     return true;
   }
 
+  /// The first index a candidate of i may have: i + 1 for a half list, else 0.
+  int from(int i) const {
+    return half_ ? i + 1 : 0;
+  }
+
   /// The candidates of i written into out[0, room) (scan_cell, cell by cell). Returns their
   /// number (> room: overflowed).
   template <class NB, class V>
-  static int fill_bounded(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
-                          int room) {
+  static int fill_bounded(const NB& nb, const V* r, int i, double reach2, bool self, int lo,
+                          int* out, int room) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0;
     for (int o = 0; o < nb.stencil_size(); ++o) {
       const int cell = ci + nb.stencil(o);
-      c = scan_cell(r, ri, i, reach2, self, nb.cell_begin(cell), nb.cell_end(cell), out, c, room);
+      c = scan_cell(r, ri, i, reach2, self, std::max(lo, nb.cell_begin(cell)), nb.cell_end(cell),
+                    out, c, room);
     }
     return c;
   }
@@ -224,13 +251,13 @@ class PairList {
 
   /// The number of candidates of i within reach2 (branch-free).
   template <class NB, class V>
-  static int count_within(const NB& nb, const V* r, int i, double reach2, bool self) {
+  static int count_within(const NB& nb, const V* r, int i, double reach2, bool self, int lo) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0;
     for (int o = 0; o < nb.stencil_size(); ++o) {
       const int cell = ci + nb.stencil(o);
-      int j = nb.cell_begin(cell);
+      int j = std::max(lo, nb.cell_begin(cell));
       const int e = nb.cell_end(cell);
 #ifdef NRT_PAIR_LIST_SIMD
       if constexpr (list_simd::enabled<V>) {
@@ -249,14 +276,15 @@ class PairList {
   /// Writes the `count` candidates of i into out[0, count) (scan_cell, cell by cell); the cells
   /// after the one holding the last candidate are not scanned.
   template <class NB, class V>
-  static void fill_packed(const NB& nb, const V* r, int i, double reach2, bool self, int* out,
-                          int count) {
+  static void fill_packed(const NB& nb, const V* r, int i, double reach2, bool self, int lo,
+                          int* out, int count) {
     const V ri = r[i];
     const int ci = nb.cell_of(i);
     int c = 0;
     for (int o = 0; o < nb.stencil_size() && c < count; ++o) {  // done once all are found
       const int cell = ci + nb.stencil(o);
-      c = scan_cell(r, ri, i, reach2, self, nb.cell_begin(cell), nb.cell_end(cell), out, c, count);
+      c = scan_cell(r, ri, i, reach2, self, std::max(lo, nb.cell_begin(cell)), nb.cell_end(cell),
+                    out, c, count);
     }
   }
 
@@ -265,7 +293,9 @@ class PairList {
   std::vector<int> begin_;  ///< n + 1: first entry of each particle (packed: also the ends)
   std::vector<int> count_;  ///< recording layout: end entry of each particle
   bool packed_ = false;
-  bool self_ = true;  ///< j == i is an entry (build's `self`)
+  bool self_ = true;       ///< j == i is an entry (build's `self`)
+  bool half_ = false;      ///< only j > i (build's `half`)
+  mutable int span_ = -1;  ///< half_span(), once per build (-1: not yet)
   std::vector<int> index_;
 };
 

@@ -49,23 +49,25 @@ class VerletList {
 
   /// Before a neighbour pass: the list, rebuilt first when it is not valid or the runtime
   /// rebuilt the grid (a restart, a restored backup, new particles).
-  /// `self`: whether j == i is an entry (PairList::build); the same value on every call of a run.
+  /// `self`: whether j == i is an entry, `half`: only the entries j > i (PairList::build; every
+  /// pass of the step visits each pair once, nrt/half_cells.hpp); the same values on every call
+  /// of a run.
   template <class S>
   const PairList& prepare(S& s, std::vector<Vec<D>>& r, std::vector<Vec<D>>& ref, double reach_max,
-                          bool self = true) {
+                          bool self = true, bool half = false) {
     if (valid_ && !s.stale) return list_;
     const bool from_ref = near_reference(s, r, ref, reach_max);
     s.stale = true;
     if (from_ref) {
       r.swap(ref);  // the grid and the list from the reference positions
       const auto& nb = s.neighbours();
-      list_.build(nb, r.data(), s.n, square(list_reach(nb)), self);
+      list_.build(nb, r.data(), s.n, square(list_reach(nb)), self, half);
       r.swap(ref);
       nb.ghost_positions(r.data());
     } else {
       const auto& nb = s.neighbours();
       std::copy(r.begin(), r.begin() + s.n, ref.begin());
-      list_.build(nb, r.data(), s.n, square(list_reach(nb)), self);
+      list_.build(nb, r.data(), s.n, square(list_reach(nb)), self, half);
     }
     valid_ = true;
     n_ = s.n;

@@ -51,7 +51,8 @@ naut_gtest(test_rt_pairs_native unit SOURCES pair_list_simd_test.cpp pairs_test.
   PREFIX native.)
 set_target_properties(test_rt_pairs_native PROPERTIES DISABLE_PRECOMPILE_HEADERS ON)
 target_compile_options(test_rt_pairs_native PRIVATE -march=native)
-# Each pair once (nrt/half_pairs.hpp): the schedule, 1 vs 2 threads, the signs at j.
-naut_gtest(test_rt_half unit SOURCES half_pairs_test.cpp DEPS nrt)
+# Each pair once (nrt/half_pairs.hpp, nrt/half_cells.hpp): the schedules, 1 vs 2 threads, the
+# signs at j, the half pair list.
+naut_gtest(test_rt_half unit SOURCES half_pairs_test.cpp half_cells_test.cpp DEPS nrt)
 set_source_files_properties(half_pairs_test.cpp PROPERTIES COMPILE_OPTIONS "-march=native"
                             SKIP_PRECOMPILE_HEADERS ON)

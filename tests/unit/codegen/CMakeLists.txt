@@ -18,6 +18,9 @@ codegen_e2e(test_verlet_e2e verlet_e2e_test.cpp verlet VERLET)
 # The half all-pairs loop (cases/half_gravity.ntl): with and without --no-half, 1 and 2
 # threads, a restart. About 10 s (two builds; the runs take milliseconds).
 codegen_e2e(test_half_e2e half_e2e_test.cpp half_gravity HALF)
+# Neighbour passes that visit each pair once (cases/half_cells.ntl and a variant with a
+# lopsided pass): with and without --no-half, 1 and 2 threads, a restart. Four builds, ~20 s.
+codegen_e2e(test_half_cells_e2e half_cells_e2e_test.cpp half_cells HALF_CELLS)
 # Pair invariants (cases/invariants.ntl): over the cells and a Verlet list, with and without
 # --no-invariants, 1 and 2 threads: the same bits. Four builds, about 15 s.
 codegen_e2e(test_invariants_e2e invariants_e2e_test.cpp invariants INVARIANTS)

@@ -6,4 +6,5 @@ naut_gtest(test_symmetry unit
   DEPS naut_lower naut_sema naut_parse naut_ast naut_diag)
 target_include_directories(test_symmetry PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit/sema
                            ${PROJECT_SOURCE_DIR}/nautc)
-target_compile_definitions(test_symmetry PRIVATE GRAVITY_NTL="${PROJECT_SOURCE_DIR}/lib/gravity.ntl")
+target_compile_definitions(test_symmetry PRIVATE GRAVITY_NTL="${PROJECT_SOURCE_DIR}/lib/gravity.ntl"
+                           DEM_NTL="${PROJECT_SOURCE_DIR}/lib/dem.ntl")

@@ -183,5 +183,70 @@ TEST(HalfLoop, OneUnprovableSumKeepsTheFullLoop) {
   for (std::size_t n : half_sizes(*b)) EXPECT_EQ(n, 0u);  // `including self`: not a pair set
 }
 
+/// The neighbour loops of a lowered case and their half parities.
+std::vector<std::size_t> half_cells_sizes(const test::Analysis& a) {
+  Diagnostics diags(a.sources);
+  const lower::LoopProgram lp = lower_program(a.program, diags);
+  std::vector<std::size_t> out;
+  for (const auto& st : lp.stages)
+    if (const auto* l = std::get_if<lower::Loop>(&st); l && l->kind == lower::LoopKind::cells)
+      out.push_back(lower::half_cells_parities(a.program, *l).size());
+  return out;
+}
+
+std::unique_ptr<test::Analysis> dem_case(const std::string& decls, const std::string& step) {
+  std::ifstream in(DEM_NTL);
+  std::stringstream lib;
+  lib << in.rdbuf();
+  EXPECT_FALSE(lib.str().empty()) << DEM_NTL;
+  auto a =
+      test::analyze_text(test::case_3d("use dem\n" + std::string(fields) + decls +
+                                       "field om : vector = 0\n" + "step {\n" + step + "\n}\n"),
+                         {{"dem", lib.str()}});
+  EXPECT_TRUE(a->ok) << a->render();
+  return a;
+}
+
+TEST(HalfCells, TheDemContactOfEqualSpheresIsProved) {
+  auto a = dem_case("const R = 0.01\nfield M : vector = 0\n",
+                    "a = dem.hertz_e(v, om, R, m, 1e6, 0.3, 0.5, 0.5)\n"
+                    "M = dem.torque_e(v, om, R, m, 1e6, 0.3, 0.5, 0.5)");
+  ASSERT_TRUE(a->ok);
+  ASSERT_EQ(a->program.pair_instances.size(), 2u);
+  EXPECT_EQ(lower::pair_parity(a->program, a->program.pair_instances[0]), Parity::antisymmetric);
+  EXPECT_EQ(lower::pair_parity(a->program, a->program.pair_instances[1]), Parity::symmetric);
+  EXPECT_EQ(half_cells_sizes(*a), std::vector<std::size_t>{2});  // one pass, both sums
+}
+
+TEST(HalfCells, UnequalSpheresProveTheForceButNotTheTorque) {
+  // R[i] + R[j] is a symmetric radius; the torque's lever (R[i] - delta/2) is not symmetric
+  auto a = dem_case("field R = 0.01 + 0.001 * rand(0, 1)\nfield M : vector = 0\n",
+                    "a = dem.hertz_e(v, om, R, m, 1e6, 0.3, 0.5, 0.5)\n"
+                    "M = dem.torque_e(v, om, R, m, 1e6, 0.3, 0.5, 0.5)");
+  ASSERT_TRUE(a->ok);
+  EXPECT_EQ(lower::pair_parity(a->program, a->program.pair_instances[0]), Parity::antisymmetric);
+  EXPECT_EQ(lower::pair_parity(a->program, a->program.pair_instances[1]), Parity::unknown);
+  EXPECT_EQ(half_cells_sizes(*a), std::vector<std::size_t>{0});  // fused: all or none
+  auto b = dem_case("field R = 0.01 + 0.001 * rand(0, 1)\n",
+                    "a = dem.hertz_e(v, om, R, m, 1e6, 0.3, 0.5, 0.5)");
+  ASSERT_TRUE(b->ok);
+  EXPECT_EQ(half_cells_sizes(*b), std::vector<std::size_t>{1});
+}
+
+TEST(HalfCells, OneSidedRadiiAndGuardsKeepTheFullLoop) {
+  const std::string f =
+      "pair f(m) : vector within 0.5 * (m[i] + m[j]) { sum m[i] * m[j] * r_ij }\n"
+      "pair g(m) : vector within 0.5 * m[i] { sum m[i] * m[j] * r_ij }\n";
+  auto a = dem_case(f, "a = f(m)");
+  ASSERT_TRUE(a->ok);
+  EXPECT_EQ(half_cells_sizes(*a), std::vector<std::size_t>{1});
+  auto b = dem_case(f, "a = g(m)");
+  ASSERT_TRUE(b->ok);
+  EXPECT_EQ(half_cells_sizes(*b), std::vector<std::size_t>{0});  // not the same from j
+  auto c = dem_case(f, "a = f(m) where gid == 0");
+  ASSERT_TRUE(c->ok);
+  EXPECT_EQ(half_cells_sizes(*c), std::vector<std::size_t>{0});  // needed only where gid == 0
+}
+
 }  // namespace
 }  // namespace naut
