@@ -356,6 +356,7 @@ std::string ExprEmitter::emit(const Expr& e, const ExprContext& ctx) const {
     if (cse_candidate(e)) {
       auto& [count, first] = ctx.cse->seen[s];
       if (count++ == 0) first = &e;
+      if (!ctx.in_branch) ctx.cse->unconditional.insert(s);
     }
     return s;
   }
@@ -391,12 +392,19 @@ std::string ExprEmitter::emit_node(const Expr& e, const ExprContext& ctx) const 
     return chain.empty() ? binary(*b, ctx) : chain;
   }
   if (const auto* c = std::get_if<Conditional>(&e.node))
-    return fmt::format("({} ? {} : {})", emit(*c->cond, ctx), emit_as(*c->then_expr, e.type, ctx),
-                       emit_as(*c->else_expr, e.type, ctx));
+    return choice(e, *c->cond, *c->then_expr, *c->else_expr, ctx);
   if (const auto* c = std::get_if<Call>(&e.node)) return call(e, *c, ctx);
   if (const auto* v = std::get_if<VectorLit>(&e.node)) return vector_lit(e, *v, ctx);
   assert(false && "internal compiler error: unknown expression");
   return "0";
+}
+
+std::string ExprEmitter::choice(const Expr& e, const Expr& cond, const Expr& a, const Expr& b,
+                                const ExprContext& ctx) const {
+  ExprContext branch = ctx;
+  branch.in_branch = true;
+  return fmt::format("({} ? {} : {})", emit(cond, ctx), emit_as(a, e.type, branch),
+                     emit_as(b, e.type, branch));
 }
 
 // ---------------------------------------------------------------- calls
@@ -425,9 +433,7 @@ std::string ExprEmitter::builtin(const Expr& e, const Call& c, const ExprContext
   const std::string b = builtin_name(c);
   if (plain_functions().count(b)) return fmt::format("nrt::{}({})", b, args(c, ctx));
   if (b == "identity") return "M::identity()";
-  if (b == "if")
-    return fmt::format("({} ? {} : {})", emit(*c.args[0], ctx), emit_as(*c.args[1], e.type, ctx),
-                       emit_as(*c.args[2], e.type, ctx));
+  if (b == "if") return choice(e, *c.args[0], *c.args[1], *c.args[2], ctx);
   if (b == "elem" && c.args[0]->type.shape == Shape::vector)
     return fmt::format("{}[{}]", emit(*c.args[0], ctx), int_arg(*c.args[1]));
   if (b == "elem")

@@ -6,6 +6,7 @@
 /// follow the sema types (a scalar assigned to a vector or matrix is splat), and nothing in the
 /// output allocates or calls through a pointer.
 #include <map>
+#include <set>
 #include <string>
 
 #include "lower/ir.hpp"
@@ -19,7 +20,11 @@ namespace naut::codegen {
 struct Cse {
   bool counting = false;
   std::map<std::string, std::pair<int, const ast::Expr*>> seen;  ///< text -> count, first node
-  std::map<std::string, std::string> names;                      ///< text -> its temporary
+  /// The texts seen at least once outside a branch of a conditional (evaluated at every
+  /// particle): only those become temporaries, so a term needed only where a condition holds
+  /// (a wall's contact force) is still computed only there.
+  std::set<std::string> unconditional;
+  std::map<std::string, std::string> names;  ///< text -> its temporary
 };
 
 /// Where an expression is evaluated.
@@ -42,6 +47,8 @@ struct ExprContext {
   bool lane_rsqrt = false;
   /// In a pair body: `X[j]` reads at i and `X[i]` at j (the same term seen from the other end).
   bool swap_sides = false;
+  /// Inside a branch of `c ? a : b` or `if(c, a, b)` (Cse::unconditional).
+  bool in_branch = false;
 };
 
 class ExprEmitter {
@@ -97,6 +104,9 @@ class ExprEmitter {
   std::string pair_call(const ast::Call& c, const ExprContext& ctx) const;
   std::string reduction_call(const ast::Call& c, const ExprContext& ctx) const;
   std::string binary(const ast::Binary& b, const ExprContext& ctx) const;
+  /// `(cond ? a : b)`, the branches emitted with ExprContext::in_branch.
+  std::string choice(const ast::Expr& e, const ast::Expr& cond, const ast::Expr& a,
+                     const ast::Expr& b, const ExprContext& ctx) const;
   bool known_number(const ast::Expr& e, double& v) const;
   int half_power(const ast::Expr& e, const ast::Expr** base) const;
   std::string divide(const std::string& l, const ast::Expr& rhs, const ExprContext& ctx) const;

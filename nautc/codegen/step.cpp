@@ -646,7 +646,7 @@ class LoopWriter {
     cse.counting = false;
     std::vector<std::pair<std::string, const ast::Expr*>> repeated;
     for (const auto& [text, seen] : cse.seen)
-      if (seen.first > 1) repeated.emplace_back(text, seen.second);
+      if (seen.first > 1 && cse.unconditional.count(text)) repeated.emplace_back(text, seen.second);
     std::stable_sort(repeated.begin(), repeated.end(),
                      [](const auto& x, const auto& y) { return x.first.size() < y.first.size(); });
     for (const auto& [text, e] : repeated) {
