@@ -11,7 +11,7 @@
 ///   - nrt::half_cells(L, n, row): calls row(i) once for every i in [0, n). The particles are
 ///     cut into blocks of HalfBlocks::size consecutive indices, more than the list's
 ///     half_span(), so that row(i) of a block writes only the block and the next one. The even
-///     blocks run first (`omp for`, dynamic), then, after a barrier, the odd ones: no two rows
+///     blocks run first (nrt::Chunks), then, after a barrier, the odd ones: no two rows
 ///     running at once touch the same particle, and every particle receives its terms in an
 ///     order fixed by the list alone. The result is therefore the same bits on any thread
 ///     count and across a restart (the list is a function of the array order, r, ref and n:
@@ -47,13 +47,22 @@ inline HalfBlocks half_blocks(const PairList& L, int n) {
 template <class F>
 void half_cells(const PairList& L, int n, F&& row) {
   const HalfBlocks b = half_blocks(L, n);
+  // Each phase's blocks through nrt::Chunks: a thread first takes those of its own static
+  // block of particles (whose sums and state the per-particle loops after the pass then find
+  // in its own cache: with schedule(dynamic) the DEM bed's integrator took 2x as long on two
+  // threads), then helps with the others'.
+  Chunks even((b.count + 1) / 2, 1), odd(b.count / 2, 1);
   // fewer than four blocks: the two phases cannot keep two threads busy
   parallel_run(n > parallel_min_cells && b.count >= 4, [&] {
-    for (int phase = 0; phase < 2; ++phase) {
-#pragma omp for schedule(dynamic, 1)
-      for (int k = phase; k < b.count; k += 2)
-        for (int i = b.begin(k), e = b.end(k); i < e; ++i) row(i);
-    }
+    even.run([&](const int kb, const int ke) {
+      for (int k = kb; k < ke; ++k)
+        for (int i = b.begin(2 * k), e = b.end(2 * k); i < e; ++i) row(i);
+    });
+#pragma omp barrier
+    odd.run([&](const int kb, const int ke) {
+      for (int k = kb; k < ke; ++k)
+        for (int i = b.begin(2 * k + 1), e = b.end(2 * k + 1); i < e; ++i) row(i);
+    });
   });
 }
 
