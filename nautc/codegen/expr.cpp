@@ -136,9 +136,11 @@ std::string ExprEmitter::particle_value(int s, const char* index, const ExprCont
 std::string ExprEmitter::name_ref(int s, const std::string& spelled, const ExprContext& ctx) const {
   assert(s >= 0 && "internal compiler error: unresolved name in codegen");
   const ast::Symbol& sym = p_.symbols[s];
+  // a per-particle condition seen from the other end of a pair (half.cpp's guards at j)
+  const char* at = ctx.swap_sides && ctx.where == Where::particle ? "j" : "i";
   switch (sym.kind) {
     case SymbolKind::field:
-      return particle_value(s, "i", ctx);
+      return particle_value(s, at, ctx);
     case SymbolKind::var:
       if (sym.name == "dt") return ctx.user_dt ? "G.dt" : "s.dt";
       return global(s);
@@ -154,7 +156,7 @@ std::string ExprEmitter::name_ref(int s, const std::string& spelled, const ExprC
       break;
   }
   const std::string& n = sym.name;
-  if (n == "r" || n == "id" || n == "gid") return particle_value(s, "i", ctx);
+  if (n == "r" || n == "id" || n == "gid") return particle_value(s, at, ctx);
   if (n == "t") return "s.t";
   if (n == "dt") return ctx.user_dt ? "G.dt" : "s.dt";
   if (n == "pi") return cpp_double(3.14159265358979323846);
@@ -350,6 +352,8 @@ bool cse_candidate(const Expr& e) {
 }  // namespace
 
 std::string ExprEmitter::emit(const Expr& e, const ExprContext& ctx) const {
+  if (ctx.replace)
+    if (auto it = ctx.replace->find(&e); it != ctx.replace->end()) return it->second;
   if (!ctx.cse) return emit_node(e, ctx);
   if (ctx.cse->counting) {
     std::string s = emit_node(e, ctx);

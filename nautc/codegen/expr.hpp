@@ -45,10 +45,14 @@ struct ExprContext {
   /// is `Q.qpow(x, q)`, and `a / x^(k+½)`, `a / sqrt(x)` are `a * Q.qpow(x, q)` (nrt/rsqrt.hpp:
   /// no square root or division per pair; within 2 ulp, not bit-identical to the IEEE path).
   bool lane_rsqrt = false;
-  /// In a pair body: `X[j]` reads at i and `X[i]` at j (the same term seen from the other end).
+  /// In a pair body: `X[j]` reads at i and `X[i]` at j (the same term seen from the other end);
+  /// in a per-particle expression: the values at j.
   bool swap_sides = false;
   /// Inside a branch of `c ? a : b` or `if(c, a, b)` (Cse::unconditional).
   bool in_branch = false;
+  /// Nodes written as the given text instead (a pass that visits each pair once writes a
+  /// summand without its one-sided factors: they become "1.0").
+  const std::map<const ast::Expr*, std::string>* replace = nullptr;
 };
 
 class ExprEmitter {

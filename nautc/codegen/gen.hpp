@@ -76,10 +76,10 @@ bool instance_uses(const ast::Program& p, const ast::PairInstance& inst, const c
 void emit_half_pass(Gen& g, const lower::Loop& loop, const std::vector<lower::Parity>& parity);
 /// In the tail loop after emit_half_pass: each sum's value at i, `s<id>` (and its stored copy).
 void emit_half_values(Gen& g, const lower::Loop& loop);
-/// The parities of a neighbour loop that visits each pair once (nrt/half_cells.hpp): the case
-/// keeps a Verlet list, --no-half is not given and lower::half_cells_parities proves every sum;
-/// else empty (half.cpp).
-std::vector<lower::Parity> cell_half_parities(const Gen& g, const lower::Loop& loop);
+/// How the sums of a neighbour loop that visits each pair once (nrt/half_cells.hpp) give their
+/// terms to j: the case keeps a Verlet list, --no-half is not given and lower::half_cells_splits
+/// proves every sum; else empty (half.cpp).
+std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& loop);
 /// True when every neighbour pass of the step visits each pair once: the Verlet list then holds
 /// only the entries j > i (half.cpp).
 bool verlet_half(const Gen& g);

@@ -91,9 +91,9 @@ void emit_half_values(Gen& g, const lower::Loop& loop) {
   }
 }
 
-std::vector<Parity> cell_half_parities(const Gen& g, const lower::Loop& loop) {
+std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& loop) {
   if (!g.opt.half || loop.kind != lower::LoopKind::cells || verlet_reach(g).empty()) return {};
-  return lower::half_cells_parities(g.p, loop);
+  return lower::half_cells_splits(g.p, loop);
 }
 
 bool verlet_half(const Gen& g) {
@@ -102,7 +102,7 @@ bool verlet_half(const Gen& g) {
   for (const auto& st : g.lp.stages) {
     const auto* l = std::get_if<lower::Loop>(&st);
     if (!l || l->kind != lower::LoopKind::cells) continue;
-    if (cell_half_parities(g, *l).empty()) return false;
+    if (cell_half_splits(g, *l).empty()) return false;
     any = true;
   }
   return any;

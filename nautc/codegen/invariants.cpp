@@ -6,7 +6,9 @@
 // loop keeps them in per-particle arrays (PySPH and bench/hand/sph.cpp do); so does nautc. The
 // array holds the same expression evaluated the same way at j (reals and ghosts), so the sums
 // are bit-identical to computing it in the pair body; the same term read at i (`p[i] /
-// rho[i]^2` beside `p[j] / rho[j]^2`) reads the array at i.
+// rho[i]^2` beside `p[j] / rho[j]^2`) reads the array at i. In a pass that visits each pair
+// once (half.cpp) the one-sided factors are also evaluated from the other end, so the i-only
+// terms (`1 / rho[i]`) get arrays too.
 #include <fmt/format.h>
 
 #include <map>
@@ -94,24 +96,27 @@ bool replaceable(const Expr& e) {
   return !std::holds_alternative<Unary>(e.node) || costly(e);
 }
 
-/// Collects the largest j-only costly terms of `e` (not their parts) into `out`.
-void collect(const ast::Program& p, const Expr& e, std::vector<const Expr*>& out) {
-  if (replaceable(e) && reads(p, e) == reads_j && costly(e)) {
+/// Collects the largest j-only costly terms of `e` (not their parts) into `out`; with `at_i`
+/// also the i-only ones (a pass that visits each pair once evaluates them at j too).
+void collect(const ast::Program& p, const Expr& e, bool at_i, std::vector<const Expr*>& out) {
+  const unsigned r = replaceable(e) && costly(e) ? reads(p, e) : 0u;
+  if (r == reads_j || (at_i && r == reads_i)) {
     out.push_back(&e);
     return;
   }
-  lower::for_each_child(e, [&](const Expr& x) { collect(p, x, out); });
+  lower::for_each_child(e, [&](const Expr& x) { collect(p, x, at_i, out); });
 }
 
 std::vector<PairInvariant> compute_invariants(const Gen& g, const lower::Loop& loop) {
   std::vector<PairInvariant> out;
   if (!g.opt.pair_invariants || loop.kind != lower::LoopKind::cells) return out;
   std::vector<const Expr*> terms;
+  const bool half = !cell_half_splits(g, loop).empty();
   for (const auto& s : loop.sums) {
     const auto& in = g.p.pair_instances.at(s.instance);
     for (const auto& l : in.lets)
-      if (l.value) collect(g.p, *l.value, terms);
-    if (in.sum) collect(g.p, *in.sum, terms);
+      if (l.value) collect(g.p, *l.value, half, terms);
+    if (in.sum) collect(g.p, *in.sum, half, terms);
   }
   ExprContext at_j, at_i;
   at_j.where = at_i.where = ExprContext::Where::pair;
@@ -119,7 +124,8 @@ std::vector<PairInvariant> compute_invariants(const Gen& g, const lower::Loop& l
   std::set<std::string> seen;
   std::map<std::string, int> per_type;  // the passes share the arrays: t<type><k>
   for (const Expr* e : terms) {
-    std::string text = g.ex.emit(*e, at_j);
+    const bool swapped = reads(g.p, *e) == reads_i;  // its values at j: the term seen from j
+    std::string text = g.ex.emit(*e, swapped ? at_i : at_j);
     if (!seen.insert(text).second) continue;
     PairInvariant v;
     v.type = g.ex.value_type(e->type);
@@ -129,7 +135,7 @@ std::vector<PairInvariant> compute_invariants(const Gen& g, const lower::Loop& l
                                              : "m",
                           per_type[v.type]++);
     v.at_j = std::move(text);
-    v.at_i = g.ex.emit(*e, at_i);
+    v.at_i = g.ex.emit(*e, swapped ? at_j : at_i);
     v.local = fmt::format("T{}", out.size());
     out.push_back(std::move(v));
   }

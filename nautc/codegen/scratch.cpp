@@ -72,7 +72,7 @@ void emit_scratch(Gen& g) {
                              comment_text(v.at_j)));
     for (const auto& s : l->sums)
       if (s.stored) g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
-    if (!cell_half_parities(g, *l).empty())
+    if (!cell_half_splits(g, *l).empty())
       for (const auto& s : l->sums)
         g.w.line(fmt::format("std::vector<{}> h{};  // each pair once: the terms from both ends",
                              g.ex.value_type(s.type), s.id));

@@ -106,7 +106,7 @@ class LoopWriter {
     for (const auto& s : loop_.sums) split_ = split_ && !inst(s).including_self;
     half_ = split_ && g_.opt.half ? lower::half_loop_parities(g_.p, loop_)
                                   : std::vector<lower::Parity>{};
-    cell_half_ = verlet_ && !ring_ ? cell_half_parities(g_, loop_) : std::vector<lower::Parity>{};
+    cell_half_ = verlet_ && !ring_ ? cell_half_splits(g_, loop_) : std::vector<lower::PairSplit>{};
     half_list_ = verlet_ && verlet_half(g_);
     d2_ = tests_on_d2(g_.p, loop_);
     w.blank();
@@ -153,7 +153,7 @@ class LoopWriter {
       w.line(fmt::format(
           "nrt::zero_sums(S.h{}, n);  // {}: {}", s.id,
           comment_text(inst(s).call ? inst(s).call->callee : "pair"),
-          cell_half_[k] == lower::Parity::antisymmetric ? "antisymmetric" : "symmetric"));
+          cell_half_[k].parity == lower::Parity::antisymmetric ? "antisymmetric" : "symmetric"));
       w.line(fmt::format("{0}* const H{1} = S.h{1}.data();", g_.ex.value_type(s.type), s.id));
     }
     w.open("nrt::half_cells(L, n, [&](const int i) {");
@@ -551,23 +551,87 @@ class LoopWriter {
     const std::string name = comment_text(in.call ? in.call->callee : "pair");
     w.open(cond.empty() ? "{  // " + name : fmt::format("if ({}) {{  // {}", cond, name));
     for (const auto& l : in.lets) w.line(let_text(l));
-    add_term(s, g_.ex.emit_as(*in.sum, s.type, c), "");
+    add_term(s, c, "");
     w.close();
   }
 
   /// The statement(s) adding one pair's term to its sum: `s0 += term;`, or in a pass that
-  /// visits each pair once, the term named, added to i and (signed) to a real j.
-  void add_term(const lower::PairSum& s, const std::string& term, const std::string& comment) {
+  /// visits each pair once, the term named, added to i and (signed) to a real j; a summand with
+  /// one-sided factors F is written as F(i, j) c to i and ±F(j, i) c to j (lower::PairSplit).
+  void add_term(const lower::PairSum& s, const ExprContext& c, const std::string& comment) {
     Writer& w = g_.w;
-    if (cell_half_.empty()) return w.line(accumulate(s, term) + ";" + comment);
+    const auto& in = inst(s);
+    if (cell_half_.empty())
+      return w.line(accumulate(s, g_.ex.emit_as(*in.sum, s.type, c)) + ";" + comment);
     std::size_t k = 0;
     while (k < loop_.sums.size() && loop_.sums[k].id != s.id) ++k;
-    assert(k < cell_half_.size() && "internal compiler error: a sum without its parity");
-    const std::string t = fmt::format("t{}", s.id);
-    w.line(fmt::format("const {} {} = {};{}", g_.ex.value_type(s.type), t, term, comment));
-    w.line(fmt::format("{} += {};", g_.ex.sum_local(s.id), t));
-    w.line(fmt::format("if (j < n) H{}[j] {}= {};  // a ghost's own row gives it its term", s.id,
-                       cell_half_[k] == lower::Parity::antisymmetric ? "-" : "+", t));
+    assert(k < cell_half_.size() && "internal compiler error: a sum without its split");
+    const lower::PairSplit& split = cell_half_[k];
+    const std::string type = g_.ex.value_type(s.type), t = fmt::format("t{}", s.id);
+    const char* sign = split.parity == lower::Parity::antisymmetric ? "-" : "+";
+    const auto [gi, gj] = half_guard(s);
+    if (!gi.empty())
+      w.open(fmt::format("if ({} || {}) {{  // needed only where this holds", gi, gj));
+    if (split.factors.empty()) {
+      w.line(
+          fmt::format("const {} {} = {};{}", type, t, g_.ex.emit_as(*in.sum, s.type, c), comment));
+      w.line(fmt::format("{}{} += {};", gi.empty() ? "" : "if (" + gi + ") ", g_.ex.sum_local(s.id),
+                         t));
+      w.line(fmt::format("if ({}j < n) H{}[j] {}= {};  // a ghost's own row gives it its term",
+                         gj.empty() ? "" : gj + " && ", s.id, sign, t));
+    } else {
+      split_term(s, split, c, gi, gj, comment);
+    }
+    if (!gi.empty()) w.close();
+  }
+
+  /// A summand with one-sided factors F: F(i, j) c to i and ±F(j, i) c to j.
+  void split_term(const lower::PairSum& s, const lower::PairSplit& split, const ExprContext& c,
+                  const std::string& gi, const std::string& gj, const std::string& comment) {
+    Writer& w = g_.w;
+    const auto& in = inst(s);
+    const char* sign = split.parity == lower::Parity::antisymmetric ? "-" : "+";
+    std::map<const ast::Expr*, std::string> ones;
+    for (const auto& f : split.factors) ones[f.expr] = "1.0";
+    ExprContext rest = c, swapped = c;
+    rest.replace = &ones;
+    swapped.swap_sides = true;
+    w.line(fmt::format("const {} c{} = {};{} without its one-sided factors",
+                       g_.ex.value_type(s.type), s.id, g_.ex.emit_as(*in.sum, s.type, rest),
+                       comment.empty() ? "  //" : comment));
+    w.line(
+        fmt::format("const double a{} = {};  // the factors seen from i", s.id, factors(split, c)));
+    w.line(fmt::format("const double b{} = {};  // ... and from j", s.id, factors(split, swapped)));
+    w.line(fmt::format("{}{} += a{} * c{};", gi.empty() ? "" : "if (" + gi + ") ",
+                       g_.ex.sum_local(s.id), s.id, s.id));
+    w.line(fmt::format("if ({}j < n) H{}[j] {}= b{} * c{};  // a ghost's own row gives it its term",
+                       gj.empty() ? "" : gj + " && ", s.id, sign, s.id, s.id));
+  }
+
+  /// The condition where a sum of a pass visiting each pair once is needed (PairSum::guard, or
+  /// the loop's), at i and at j; empty when it is needed everywhere (or the condition draws
+  /// random numbers, which only hold at i).
+  std::pair<std::string, std::string> half_guard(const lower::PairSum& s) const {
+    const ast::Expr* guard = s.guard ? s.guard : loop_.guard;
+    if (!guard) return {};
+    ExprContext at_i, at_j;
+    at_i.where = at_j.where = Where::particle;
+    at_j.swap_sides = true;
+    std::string gi = "(" + g_.ex.emit(*guard, at_i) + ")",
+                gj = "(" + g_.ex.emit(*guard, at_j) + ")";
+    if (gi.find("s.rand(") != std::string::npos) return {};
+    return {gi, gj};
+  }
+
+  /// The product of a split's one-sided factors (a divisor as its reciprocal).
+  std::string factors(const lower::PairSplit& split, const ExprContext& c) const {
+    std::string num, den;
+    for (const auto& f : split.factors) {
+      std::string& to = f.divides ? den : num;
+      to += (to.empty() ? "" : " * ") + g_.ex.emit(*f.expr, c);
+    }
+    if (num.empty()) num = "1.0";
+    return den.empty() ? num : fmt::format("{} / ({})", num, den);
   }
 
   /// `s0 += term`, in a lane-split all-pairs pass `nrt::lane_add(s0_l, l, term)`, in the MPI
@@ -627,8 +691,7 @@ class LoopWriter {
       g_.line_directive(in.sum ? in.sum->range : SourceRange{});
       for (const auto& l : in.lets)
         if (done.insert(g_.ex.let(l.symbol)).second) w.line(let_text(l));
-      add_term(s, g_.ex.emit_as(*in.sum, s.type, c),
-               "  // " + comment_text(in.call ? in.call->callee : "pair"));
+      add_term(s, c, "  // " + comment_text(in.call ? in.call->callee : "pair"));
     }
     w.close();
   }
@@ -715,11 +778,11 @@ class LoopWriter {
   bool d2_ = false;      ///< the radii are tested on d2 (tests_on_d2)
   bool lane_q_ = false;  ///< the split loop's pair body calls Q.qpow (nrt/rsqrt.hpp)
   bool ring_ = false;    ///< writing the MPI ring pass of an all-pairs loop
-  std::vector<lower::Parity> half_;       ///< each pair once (half.cpp): the sums' parities
-  std::vector<lower::Parity> cell_half_;  ///< a neighbour pass, each pair once: the parities
-  bool half_list_ = false;                ///< the Verlet list holds only j > i (verlet_half)
-  int scalar_ = -1;                       ///< the ring: the scalar field sent with r (-1: none)
-  std::map<int, std::string> at_j_map_;   ///< the ring: symbol -> its array in the block
+  std::vector<lower::Parity> half_;          ///< each pair once (half.cpp): the sums' parities
+  std::vector<lower::PairSplit> cell_half_;  ///< a neighbour pass, each pair once: the splits
+  bool half_list_ = false;                   ///< the Verlet list holds only j > i (verlet_half)
+  int scalar_ = -1;                          ///< the ring: the scalar field sent with r (-1: none)
+  std::map<int, std::string> at_j_map_;      ///< the ring: symbol -> its array in the block
   const std::map<int, std::string>* at_j_ = nullptr;
   const std::vector<const lower::PairSum*>* active_ = nullptr;  ///< candidates(): its sums
   mutable Cse invariants_;  ///< this pass's pair invariants: term text -> `T<k>[j]` / `T<k>[i]`

@@ -1,6 +1,8 @@
 // The parity proof of pair summands (see symmetry.hpp).
 #include "lower/symmetry.hpp"
 
+#include "lower/walk.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -70,10 +72,13 @@ const std::set<std::string>& bilinear_builtins() {
 /// The canonical form of expressions of one pair instance, as written or with i <-> j swapped.
 class Canonical {
  public:
-  Canonical(const Program& p, const PairInstance& in, bool swapped)
-      : p_(p), in_(in), swapped_(swapped) {}
+  /// `skip`: nodes read as the factor 1 (the one-sided factors of a split summand).
+  Canonical(const Program& p, const PairInstance& in, bool swapped,
+            const std::set<const Expr*>* skip = nullptr)
+      : p_(p), in_(in), swapped_(swapped), skip_(skip) {}
 
   Opt of(const Expr& e) const {
+    if (skip_ && skip_->count(&e)) return Canon{1, "#1"};
     if (depth_ > 400) return std::nullopt;  // absurdly deep: not proved
     ++depth_;
     const Opt c = std::visit([&](const auto& n) { return node(e, n); }, e.node);
@@ -144,6 +149,7 @@ class Canonical {
   const Program& p_;
   const PairInstance& in_;
   bool swapped_;
+  const std::set<const Expr*>* skip_;
   mutable int depth_ = 0;
 };
 
@@ -219,6 +225,10 @@ Opt Canonical::product(const Expr& e) const {
 
 bool Canonical::factors(const Expr& e, int& sign, std::vector<std::string>& scalars,
                         std::vector<std::string>& others) const {
+  if (skip_ && skip_->count(&e)) {
+    scalars.push_back("#1");
+    return true;
+  }
   if (const auto* b = std::get_if<Binary>(&e.node);
       b && b->lhs && b->rhs && (b->op == BinaryOp::mul || b->op == BinaryOp::div)) {
     if (!factors(*b->lhs, sign, scalars, others)) return false;
@@ -389,6 +399,72 @@ std::vector<Parity> half_loop_parities(const ast::Program& program, const Loop& 
 
 namespace {
 
+enum Reads : unsigned { reads_i = 1, reads_j = 2, reads_pair = 4, reads_other = 8, reads_let = 16 };
+
+/// What an expression of a pair body reads: values at i, at j, the pair (r_ij, d_ij, n_ij),
+/// a let (computed once per pair, so never seen from the other end), or something else per
+/// particle or random (then it is never a one-sided factor).
+unsigned reads(const Program& p, const PairInstance& in, const Expr& e, int depth = 0) {
+  if (depth > 400) return reads_other;
+  if (const auto* r = std::get_if<PairRef>(&e.node)) return r->side == Side::i ? reads_i : reads_j;
+  if (const auto* n = std::get_if<NameRef>(&e.node)) {
+    const Symbol* s = n->symbol >= 0 ? &p.symbols.at(n->symbol) : nullptr;
+    if (s && s->kind == SymbolKind::let) {
+      for (const auto& l : in.lets)
+        if (l.symbol == n->symbol && l.value) return reads_let | reads(p, in, *l.value, depth + 1);
+      return reads_other;
+    }
+    if (n->name == "r_ij" || n->name == "n_ij" || n->name == "d_ij") return reads_pair;
+    if (s && s->kind == SymbolKind::field) return reads_other;  // unsubscripted: not swapped
+    if (!s || s->kind == SymbolKind::builtin)
+      return n->name == "r" || n->name == "id" || n->name == "gid" ? reads_other : 0u;
+    return s->type.locality >= Locality::per_particle && s->kind != SymbolKind::kernel ? reads_other
+                                                                                       : 0u;
+  }
+  if (const auto* c = std::get_if<Call>(&e.node)) {
+    if (c->kind == CallKind::function)
+      return c->expansion ? reads(p, in, *c->expansion, depth + 1) : reads_other;
+    if (c->kind != CallKind::builtin || c->builtin == "rand") return reads_other;
+  }
+  unsigned out = 0;
+  lower::for_each_child(e, [&](const Expr& k) { out |= reads(p, in, k, depth + 1); });
+  return out;
+}
+
+/// The one-sided scalar factors of `e`, a factor of the summand (divides: it is a divisor):
+/// through products, quotients, negation and the linear arguments of dot, cross, outer, emul
+/// and ediv's numerator; a factor is a whole subtree that reads only i or only j.
+void collect_factors(const Program& p, const PairInstance& in, const Expr& e, bool divides,
+                     std::vector<SideFactor>& out) {
+  const unsigned r = reads(p, in, e);
+  if (e.type.shape == Shape::scalar && (r == reads_i || r == reads_j)) {
+    out.push_back(SideFactor{&e, divides});
+    return;
+  }
+  if (const auto* b = std::get_if<Binary>(&e.node); b && b->lhs && b->rhs) {
+    if (b->op == BinaryOp::mul) {
+      collect_factors(p, in, *b->lhs, divides, out);
+      collect_factors(p, in, *b->rhs, divides, out);
+    } else if (b->op == BinaryOp::div) {
+      collect_factors(p, in, *b->lhs, divides, out);
+      if (b->rhs->type.shape == Shape::scalar) collect_factors(p, in, *b->rhs, !divides, out);
+    }
+    return;
+  }
+  if (const auto* u = std::get_if<Unary>(&e.node); u && u->op == UnaryOp::neg && u->operand)
+    return collect_factors(p, in, *u->operand, divides, out);
+  if (const auto* c = std::get_if<Call>(&e.node)) {
+    if (c->kind == CallKind::function && c->expansion)
+      return collect_factors(p, in, *c->expansion, divides, out);
+    if (c->kind != CallKind::builtin || c->args.size() != 2 || !c->args[0] || !c->args[1]) return;
+    const std::string& f = c->builtin;
+    if (f == "dot" || f == "cross" || f == "outer" || f == "emul" || f == "ediv")
+      collect_factors(p, in, *c->args[0], divides, out);
+    if (f == "dot" || f == "cross" || f == "outer" || f == "emul")
+      collect_factors(p, in, *c->args[1], divides, out);
+  }
+}
+
 /// True when the sum's radius is the same seen from i and from j.
 bool symmetric_radius(const ast::Program& program, const ast::PairInstance& in) {
   if (in.within_kind == ast::WithinKind::cell) return true;
@@ -401,15 +477,24 @@ bool symmetric_radius(const ast::Program& program, const ast::PairInstance& in) 
 
 }  // namespace
 
-std::vector<Parity> half_cells_parities(const ast::Program& program, const Loop& loop) {
-  if (loop.kind != LoopKind::cells || loop.sums.empty() || loop.guard) return {};
-  std::vector<Parity> out;
+std::vector<PairSplit> half_cells_splits(const ast::Program& program, const Loop& loop) {
+  if (loop.kind != LoopKind::cells || loop.sums.empty()) return {};
+  std::vector<PairSplit> out;
   for (const auto& s : loop.sums) {
     const auto& in = program.pair_instances.at(s.instance);
-    if (s.guard || in.including_self || !symmetric_radius(program, in)) return {};
-    const Parity p = pair_parity(program, in);
-    if (p == Parity::unknown) return {};
-    out.push_back(p);
+    if (in.including_self || !symmetric_radius(program, in) || !in.sum) return {};
+    PairSplit split;
+    split.parity = pair_parity(program, in);
+    if (split.parity == Parity::unknown) {
+      collect_factors(program, in, *in.sum, false, split.factors);
+      std::set<const Expr*> skip;
+      for (const auto& f : split.factors) skip.insert(f.expr);
+      const Opt a = Canonical(program, in, false, &skip).of(*in.sum);
+      const Opt b = Canonical(program, in, true, &skip).of(*in.sum);
+      if (split.factors.empty() || !a || !b || a->body != b->body) return {};
+      split.parity = a->sign == b->sign ? Parity::symmetric : Parity::antisymmetric;
+    }
+    out.push_back(std::move(split));
   }
   return out;
 }

@@ -18,8 +18,10 @@
 /// Needs: a checked Program (sema: types, symbols, fn expansions, pair instances).
 /// Guarantees: `half_loop_parities` returns, for an all-pairs loop whose every sum is proved
 /// and has no `including self`, one parity per sum (in Loop::sums order); else empty.
-/// `half_cells_parities` does the same for a neighbour loop (nrt/half_cells.hpp) whose sums
-/// are needed at every particle (no guard) and whose radii are the same from both ends.
+/// `half_cells_splits` does the same for a neighbour loop (nrt/half_cells.hpp) whose radii are
+/// the same from both ends, where a summand may also be a product of one-sided scalar factors
+/// (`m[j] / rho[j]`, `rho[i]`) and a proved rest: e(i, j) = F(i, j) c(i, j) with
+/// c(j, i) = ±c(i, j), so that j receives ±F(j, i) c(i, j).
 #include <vector>
 
 #include "lower/ir.hpp"
@@ -35,9 +37,25 @@ Parity pair_parity(const ast::Program& program, const ast::PairInstance& instanc
 /// (every sum `within all`, none `including self`, every summand proved); else empty.
 std::vector<Parity> half_loop_parities(const ast::Program& program, const Loop& loop);
 
-/// One parity per sum of a neighbour (`cells`) loop when it can visit each pair once: no loop
-/// or sum guard, no `including self`, every radius the cell, a constant or param, or a per-pair
-/// expression proved symmetric (`R[i] + R[j]`), and every summand proved; else empty.
-std::vector<Parity> half_cells_parities(const ast::Program& program, const Loop& loop);
+/// A factor of a summand that reads only one end of the pair (and globals or constants): the
+/// summand is the product of its factors (a divisor: `divides`) and the rest.
+struct SideFactor {
+  const ast::Expr* expr = nullptr;
+  bool divides = false;
+};
+
+/// How one sum of a pass that visits each pair once gives its term to j: the parity of the
+/// rest after the one-sided factors (none when the whole summand is proved).
+struct PairSplit {
+  Parity parity = Parity::unknown;
+  std::vector<SideFactor> factors;
+};
+
+/// One split per sum of a neighbour (`cells`) loop when it can visit each pair once: no
+/// `including self`, every radius the cell, a constant or param, or a per-pair expression
+/// proved symmetric (`R[i] + R[j]`), and every summand proved, as a whole or after its
+/// one-sided factors; else empty. Guards (sums needed only where a condition holds) do not
+/// prevent it: the pass then computes those sums at every particle.
+std::vector<PairSplit> half_cells_splits(const ast::Program& program, const Loop& loop);
 
 }  // namespace naut::lower

@@ -9,13 +9,13 @@
 ///     mirror) gives its term to i only; the real particle it stands for meets the ghost of i
 ///     in its own row.
 ///   - nrt::half_cells(L, n, row): calls row(i) once for every i in [0, n). The particles are
-///     cut into blocks of HalfBlocks::size consecutive indices, more than the list's
-///     half_span(), so that row(i) of a block writes only the block and the next one. The even
-///     blocks run first (nrt::Chunks), then, after a barrier, the odd ones: no two rows
-///     running at once touch the same particle, and every particle receives its terms in an
-///     order fixed by the list alone. The result is therefore the same bits on any thread
-///     count and across a restart (the list is a function of the array order, r, ref and n:
-///     nrt/verlet.hpp), also when n <= parallel_min_cells runs it serially.
+///     cut into blocks of HalfBlocks::size consecutive indices, so that row(i) of block k
+///     writes only blocks k to k + C - 1 (C colours, size > half_span() / (C - 1)). The blocks
+///     of colour 0 (k % C == 0) run first (nrt::Chunks), then, after a barrier, those of colour
+///     1, and so on: no two rows running at once touch the same particle, and every particle
+///     receives its terms in an order fixed by the list alone. The result is therefore the same
+///     bits on any thread count and across a restart (the list is a function of the array order, r,
+///     ref and n: nrt/verlet.hpp), also when n <= parallel_min_cells runs it serially.
 ///   - nrt::zero_sums(v, n): the sum array of a pass, n zeros (its capacity kept across steps).
 /// Needs: rows that write only entries i and real j of i's list, and read nothing the pass
 /// writes.
@@ -27,20 +27,31 @@
 
 namespace nrt {
 
-/// The blocks of a half pass: `count` blocks of `size` consecutive particles (the last short).
+/// The blocks of a half pass: `count` blocks of `size` consecutive particles (the last short),
+/// in `colours` phases (block k in phase k % colours). A row of block k writes blocks k to
+/// k + colours - 1 only, so the blocks of one phase write disjoint particles.
 struct HalfBlocks {
-  int n = 0, size = 1, count = 0;
+  static constexpr int max_colours = 8;
+  int n = 0, size = 1, count = 0, colours = 2;
   int begin(int b) const { return std::min(n, b * size); }
   int end(int b) const { return std::min(n, (b + 1) * size); }
+  /// Blocks in phase c.
+  int in_phase(int c) const { return c < count ? (count - c + colours - 1) / colours : 0; }
 };
 
-/// Blocks longer than the list's half span (so a row writes its own block and the next one
-/// only), and at least 64 particles. A function of the list and n.
+/// Blocks of more than half_span() / (colours - 1) particles (at least 32), with the fewest
+/// colours (2 ... 8) that give every phase 8 blocks or more, so that two threads sharing a
+/// phase's blocks stay balanced. A function of the list and n (not of the thread count).
 inline HalfBlocks half_blocks(const PairList& L, int n) {
   HalfBlocks b;
   b.n = n;
-  b.size = std::max(64, L.half_span() + 1);
-  b.count = n > 0 ? (n + b.size - 1) / b.size : 0;
+  const int span = L.half_span();
+  for (int c = 2; c <= HalfBlocks::max_colours; ++c) {
+    b.colours = c;
+    b.size = std::max(32, span / (c - 1) + 1);
+    b.count = n > 0 ? (n + b.size - 1) / b.size : 0;
+    if (b.in_phase(c - 1) >= 8 || b.size == 32) break;
+  }
   return b;
 }
 
@@ -51,18 +62,21 @@ void half_cells(const PairList& L, int n, F&& row) {
   // block of particles (whose sums and state the per-particle loops after the pass then find
   // in its own cache: with schedule(dynamic) the DEM bed's integrator took 2x as long on two
   // threads), then helps with the others'.
-  Chunks even((b.count + 1) / 2, 1), odd(b.count / 2, 1);
-  // fewer than four blocks: the two phases cannot keep two threads busy
-  parallel_run(n > parallel_min_cells && b.count >= 4, [&] {
-    even.run([&](const int kb, const int ke) {
-      for (int k = kb; k < ke; ++k)
-        for (int i = b.begin(2 * k), e = b.end(2 * k); i < e; ++i) row(i);
-    });
+  Chunks phase[HalfBlocks::max_colours];
+  for (int c = 0; c < b.colours; ++c) phase[c].reset(b.in_phase(c), 1);
+  // fewer than four blocks: the phases cannot keep two threads busy
+  parallel_run(n > parallel_min_cells && b.count >= 2 * b.colours, [&] {
+    for (int c = 0; c < b.colours; ++c) {
+      if (c > 0) {
 #pragma omp barrier
-    odd.run([&](const int kb, const int ke) {
-      for (int k = kb; k < ke; ++k)
-        for (int i = b.begin(2 * k + 1), e = b.end(2 * k + 1); i < e; ++i) row(i);
-    });
+      }
+      phase[c].run([&](const int kb, const int ke) {
+        for (int k = kb; k < ke; ++k) {
+          const int block = c + k * b.colours;
+          for (int i = b.begin(block), e = b.end(block); i < e; ++i) row(i);
+        }
+      });
+    }
   });
 }
 

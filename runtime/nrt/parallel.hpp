@@ -79,8 +79,16 @@ class Chunks {
   static constexpr int max_blocks = 64;  ///< threads beyond it own no block (they only help)
 
   explicit Chunks(int n, int chunk = 32) : n_(n), chunk_(std::max(chunk, 1)) {}
+  Chunks() = default;  ///< nothing to run until reset
   Chunks(const Chunks&) = delete;
   Chunks& operator=(const Chunks&) = delete;
+
+  /// [0, n) in chunks again, none handed out yet (outside a parallel region).
+  void reset(int n, int chunk = 32) {
+    n_ = n;
+    chunk_ = std::max(chunk, 1);
+    for (auto& t : taken_) t.next.store(0, std::memory_order_relaxed);
+  }
 
   template <class F>
   void run(F&& f) {
@@ -106,7 +114,7 @@ class Chunks {
   struct alignas(64) Counter {
     std::atomic<int> next{0};  ///< the next chunk of this block to hand out
   };
-  int n_, chunk_;
+  int n_ = 0, chunk_ = 1;
   Counter taken_[max_blocks];
 };
 

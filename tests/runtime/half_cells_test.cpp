@@ -103,12 +103,17 @@ TEST(HalfList, SpanIsTheLargestDistanceToARealPartner) {
   EXPECT_GT(span, 0);
   EXPECT_EQ(half.half_span(), span);
   const nrt::HalfBlocks b = nrt::half_blocks(half, s.n);
-  EXPECT_GT(b.size, span);
+  EXPECT_GE(b.colours, 2);
+  EXPECT_LE(b.colours, nrt::HalfBlocks::max_colours);
+  EXPECT_GT(b.size * (b.colours - 1), span);
   EXPECT_EQ(b.end(b.count - 1), s.n);
-  for (int i = 0; i < s.n; ++i)  // a row writes its own block and the next one only
+  int blocks = 0;
+  for (int c = 0; c < b.colours; ++c) blocks += b.in_phase(c);
+  EXPECT_EQ(blocks, b.count);
+  for (int i = 0; i < s.n; ++i)  // a row of block k writes blocks k ... k + colours - 1 only
     for (const int j : row(half, i)) {
       if (j < s.n) {
-        EXPECT_LE(j / b.size, i / b.size + 1);
+        EXPECT_LT(j / b.size, i / b.size + b.colours);
       }
     }
 }
@@ -183,7 +188,8 @@ TEST(HalfCells, SumsEqualTheFullLoopsAndTheSameBitsOnAnyThreadCount) {
   nrt::PairList full, half;
   full.build(nb, s.p.r.data(), s.n, 0.01, false);
   half.build(nb, s.p.r.data(), s.n, 0.01, false, true);
-  ASSERT_GE(nrt::half_blocks(half, s.n).count, 4);
+  const nrt::HalfBlocks b = nrt::half_blocks(half, s.n);
+  ASSERT_GE(b.count, 2 * b.colours);  // two threads really share the phases
   const Terms ref = full_pass(s, full);
   set_threads(1);
   const Terms one = half_pass(s, half);

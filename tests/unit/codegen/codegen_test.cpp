@@ -588,8 +588,9 @@ TEST(Codegen, ConstantRadiiGiveAVerletListKeptAcrossPositionUpdates) {
   const std::string cpp = f.generate();
   EXPECT_THAT(cpp, HasSubstr("nrt::VerletList<2>& verlet() {"));
   EXPECT_THAT(cpp, HasSubstr("f(\"nrt.list_r\", nrt_list_r, nrt::FieldTraits{false, true});"));
-  // No sum is `including self`: the list leaves j == i out (4 bytes per particle).
-  EXPECT_EQ(count_of(cpp, "VL.prepare(s, P.r, P.nrt_list_r, reach_max, false);"), 2u);
+  // No sum is `including self`: the list leaves j == i out (4 bytes per particle); each sum,
+  // d[j] or c[j] alone, is a one-sided factor, so both passes visit each pair once (j > i).
+  EXPECT_EQ(count_of(cpp, "VL.prepare(s, P.r, P.nrt_list_r, reach_max, false, true);"), 2u);
   EXPECT_EQ(count_of(cpp, "L.begin(i)"), 2u);
   EXPECT_EQ(count_of(cpp, "nb.stencil_size()"), 0u);
   const auto moved = cpp.find("s.moved();");

@@ -28,10 +28,12 @@ nrt::io::Snapshot read(const std::string& path) {
   return naut::test::read_in(work, path);
 }
 
-/// The case with a lopsided pass after the position update: m[j] alone is not symmetric.
+/// The case with a lopsided pass after the position update: m[j] + 2 m[i] is neither
+/// symmetric nor a product of one-sided factors.
 std::string mixed_variant(std::string text) {
   const std::string step = "step {\n";
-  const std::string pair = "pair lopsided(m) within 2 * R {\n  sum m[j] * (2 * R - d_ij)\n}\n\n";
+  const std::string pair =
+      "pair lopsided(m) within 2 * R {\n  sum (m[j] + 2 * m[i]) * (2 * R - d_ij)\n}\n\n";
   text.insert(text.find(step), pair);
   const std::string last = "  Ep = sum(phi) / 2\n";
   text.insert(text.find(last) + last.size(), "  spread: w = lopsided(m)\n");
@@ -74,6 +76,8 @@ TEST_F(HalfCellsE2E, EachPairOnceOnlyWhereProved) {
   EXPECT_NE(half.find("H0[j] -= t0;"), std::string::npos);              // the force
   EXPECT_NE(half.find("H1[j] += t1;"), std::string::npos);              // the energy
   EXPECT_EQ(half.find("if (j <= i) continue;"), std::string::npos);
+  EXPECT_NE(half.find("the factors seen from i"), std::string::npos);       // smooth: m[j] / m[i]
+  EXPECT_NE(half.find("needed only where this holds"), std::string::npos);  // where m > 1
   EXPECT_EQ(full.find("nrt::half_cells"), std::string::npos);
   EXPECT_EQ(full.find("reach_max, false, true);"), std::string::npos);
   // the lopsided pass keeps the full list; the proved pass skips the entries j <= i
@@ -123,7 +127,7 @@ TEST_F(HalfCellsE2E, EqualsTheFullLoopToRoundingAndConservesMomentum) {
       ASSERT_EQ(h.n, 3375u);
       ASSERT_EQ(h.n, f.n);
       ASSERT_TRUE(std::equal(h.id.begin(), h.id.end(), f.id.begin())) << a << " " << name;
-      for (const char* field : {"f", "phi", "v"})
+      for (const char* field : {"f", "phi", "v", "u"})
         EXPECT_LT(relative_difference(h.find_field(field), f.find_field(field)), 1e-12)
             << a << " " << name << ": " << field;
       if (a == "mixed") {

@@ -190,7 +190,7 @@ std::vector<std::size_t> half_cells_sizes(const test::Analysis& a) {
   std::vector<std::size_t> out;
   for (const auto& st : lp.stages)
     if (const auto* l = std::get_if<lower::Loop>(&st); l && l->kind == lower::LoopKind::cells)
-      out.push_back(lower::half_cells_parities(a.program, *l).size());
+      out.push_back(lower::half_cells_splits(a.program, *l).size());
   return out;
 }
 
@@ -233,7 +233,7 @@ TEST(HalfCells, UnequalSpheresProveTheForceButNotTheTorque) {
   EXPECT_EQ(half_cells_sizes(*b), std::vector<std::size_t>{1});
 }
 
-TEST(HalfCells, OneSidedRadiiAndGuardsKeepTheFullLoop) {
+TEST(HalfCells, OneSidedRadiiKeepTheFullLoopGuardsDoNot) {
   const std::string f =
       "pair f(m) : vector within 0.5 * (m[i] + m[j]) { sum m[i] * m[j] * r_ij }\n"
       "pair g(m) : vector within 0.5 * m[i] { sum m[i] * m[j] * r_ij }\n";
@@ -243,9 +243,42 @@ TEST(HalfCells, OneSidedRadiiAndGuardsKeepTheFullLoop) {
   auto b = dem_case(f, "a = g(m)");
   ASSERT_TRUE(b->ok);
   EXPECT_EQ(half_cells_sizes(*b), std::vector<std::size_t>{0});  // not the same from j
-  auto c = dem_case(f, "a = f(m) where gid == 0");
+  auto c = dem_case(f, "a = f(m) where gid == 0");  // needed only where gid == 0: still half
   ASSERT_TRUE(c->ok);
-  EXPECT_EQ(half_cells_sizes(*c), std::vector<std::size_t>{0});  // needed only where gid == 0
+  EXPECT_EQ(half_cells_sizes(*c), std::vector<std::size_t>{1});
+}
+
+/// The splits of the only neighbour loop of a case.
+std::vector<lower::PairSplit> splits_of(const test::Analysis& a) {
+  Diagnostics diags(a.sources);
+  const lower::LoopProgram lp = lower_program(a.program, diags);
+  for (const auto& st : lp.stages)
+    if (const auto* l = std::get_if<lower::Loop>(&st); l && l->kind == lower::LoopKind::cells)
+      return lower::half_cells_splits(a.program, *l);
+  ADD_FAILURE() << "no neighbour loop";
+  return {};
+}
+
+TEST(HalfCells, OneSidedFactorsSplitOffARestThatIsProved) {
+  const std::string f =
+      "pair g(p, rho, m) : vector within 0.1 {\n"
+      "  sum rho[i] * m[j] * (p[i] / rho[i]^2 + p[j] / rho[j]^2) * r_ij\n}\n"
+      "pair x(m, rho, v) : vector within 0.1 { sum m[j] / rho[j] * (v[j] - v[i]) / d_ij }\n"
+      "pair c(m, rho, v) within 0.1 { sum m[j] * (1 / rho[i]) * dot(v[j] - v[i], r_ij) }\n"
+      "pair lop(m) within 0.1 { sum (m[j] + 2 * m[i]) * d_ij }\n";
+  auto a = dem_case(f, "a = g(p, rho, m) + x(m, rho, v)\nphi = c(m, rho, v)");
+  ASSERT_TRUE(a->ok);
+  const auto s = splits_of(*a);
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s[0].parity, Parity::antisymmetric);  // rho[i] and m[j] off
+  EXPECT_EQ(s[0].factors.size(), 2u);
+  EXPECT_EQ(s[1].parity, Parity::antisymmetric);  // m[j] / rho[j] off, as one factor
+  EXPECT_EQ(s[1].factors.size(), 1u);
+  EXPECT_EQ(s[2].parity, Parity::symmetric);  // m[j] and 1 / rho[i] off
+  EXPECT_EQ(s[2].factors.size(), 2u);
+  auto b = dem_case(f, "phi = lop(m)");  // a sum of both ends is no product
+  ASSERT_TRUE(b->ok);
+  EXPECT_TRUE(splits_of(*b).empty());
 }
 
 }  // namespace
