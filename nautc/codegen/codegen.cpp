@@ -48,7 +48,9 @@ bool Gen::has_scratch() const {
   for (const auto& st : lp.stages)
     if (const auto* l = std::get_if<lower::Loop>(&st)) {
       if (!pair_invariants(*this, *l).empty()) return true;
-      if (!cell_half_splits(*this, *l).empty()) return true;
+      if (!cell_half_splits(*this, *l).empty() &&
+          half_sum_fields(*this, *l).size() < l->sums.size())
+        return true;
       for (const auto& s : l->sums)
         if (s.stored) return true;
       for (const auto& a : l->body)

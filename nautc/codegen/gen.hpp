@@ -80,6 +80,11 @@ void emit_half_values(Gen& g, const lower::Loop& loop);
 /// terms to j: the case keeps a Verlet list, --no-half is not given and lower::half_cells_splits
 /// proves every sum; else empty (half.cpp).
 std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& loop);
+/// The sums of such a loop accumulated in the array of the field their one user assigns (the
+/// DEM force F = contact + walls: no array of its own), by sum id: the sum is used once, by one
+/// equation without `where`, history or buffer, of its shape, that assigns a field no pair
+/// body reads and that neither it nor an equation before it in the loop reads (half.cpp).
+std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop);
 /// True when every neighbour pass of the step visits each pair once: the Verlet list then holds
 /// only the entries j > i (half.cpp).
 bool verlet_half(const Gen& g);

@@ -5,8 +5,11 @@
 #include <fmt/format.h>
 
 #include <cassert>
+#include <map>
+#include <set>
 
 #include "codegen/gen.hpp"
+#include "lower/walk.hpp"
 
 namespace naut::codegen {
 
@@ -89,6 +92,71 @@ void emit_half_values(Gen& g, const lower::Loop& loop) {
                          s.id));
     if (s.stored) g.w.line(fmt::format("{}[i] = {};", g.ex.sum_array(s.id), g.ex.sum_local(s.id)));
   }
+}
+
+namespace {
+
+/// Per sum id, its pair calls in `e`; `reads` is set when `e` reads the symbol `sym`.
+void scan_uses(const Gen& g, const ast::Expr& e, int sym, std::map<int, int>& uses, bool& reads) {
+  if (const auto* c = std::get_if<ast::Call>(&e.node); c && c->kind == ast::CallKind::pair) {
+    if (auto it = g.lp.sums.find(c); it != g.lp.sums.end()) ++uses[it->second.id];
+  }
+  if ((std::holds_alternative<ast::NameRef>(e.node) ||
+       std::holds_alternative<ast::PairRef>(e.node)) &&
+      lower::symbol_of(g.p, e) == sym)
+    reads = true;
+  lower::for_each_child(e, [&](const ast::Expr& k) { scan_uses(g, k, sym, uses, reads); });
+}
+
+/// True when some pair body of the loop (summand, lets, radius) reads the symbol.
+bool pair_bodies_read(const Gen& g, const lower::Loop& loop, int sym) {
+  std::map<int, int> ignored;
+  bool reads = false;
+  for (const auto& s : loop.sums) {
+    const auto& in = g.p.pair_instances.at(s.instance);
+    if (in.sum) scan_uses(g, *in.sum, sym, ignored, reads);
+    if (in.within) scan_uses(g, *in.within, sym, ignored, reads);
+    for (const auto& l : in.lets)
+      if (l.value) scan_uses(g, *l.value, sym, ignored, reads);
+  }
+  return reads;
+}
+
+}  // namespace
+
+std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop) {
+  std::map<int, int> out;
+  if (cell_half_splits(g, loop).empty()) return out;
+  std::set<int> taken;
+  for (const auto& s : loop.sums) {
+    if (s.stored) continue;
+    int user = -1, calls = 0;
+    for (std::size_t k = 0; k < loop.body.size(); ++k) {
+      std::map<int, int> uses;
+      bool ignored = false;
+      const auto& eq = *loop.body[k].eq;
+      if (eq.rhs) scan_uses(g, *eq.rhs, -2, uses, ignored);
+      if (eq.where) scan_uses(g, *eq.where, -2, uses, ignored);
+      if (uses.count(s.id)) user = static_cast<int>(k), calls += uses[s.id];
+    }
+    if (user < 0 || calls != 1) continue;
+    const lower::Assign& a = loop.body[user];
+    if (a.kind != lower::TargetKind::field || a.buffered || a.history || a.eq->where ||
+        g.ex.value_type(a.type) != g.ex.value_type(s.type) || taken.count(a.symbol) ||
+        pair_bodies_read(g, loop, a.symbol))
+      continue;
+    bool read_first = false;  // the old value read by the equation or one before it
+    for (int k = 0; k <= user; ++k) {
+      std::map<int, int> ignored;
+      const auto& eq = *loop.body[k].eq;
+      if (eq.rhs) scan_uses(g, *eq.rhs, a.symbol, ignored, read_first);
+      if (eq.where) scan_uses(g, *eq.where, a.symbol, ignored, read_first);
+    }
+    if (read_first) continue;
+    out[s.id] = a.symbol;
+    taken.insert(a.symbol);
+  }
+  return out;
 }
 
 std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& loop) {

@@ -72,10 +72,12 @@ void emit_scratch(Gen& g) {
                              comment_text(v.at_j)));
     for (const auto& s : l->sums)
       if (s.stored) g.w.line(fmt::format("std::vector<{}> s{};", g.ex.value_type(s.type), s.id));
+    const auto in_fields = half_sum_fields(g, *l);
     if (!cell_half_splits(g, *l).empty())
       for (const auto& s : l->sums)
-        g.w.line(fmt::format("std::vector<{}> h{};  // each pair once: the terms from both ends",
-                             g.ex.value_type(s.type), s.id));
+        if (!in_fields.count(s.id))
+          g.w.line(fmt::format("std::vector<{}> h{};  // each pair once: the terms from both ends",
+                               g.ex.value_type(s.type), s.id));
     for (const auto& a : l->body)
       if (a.buffered && buffers.insert(a.symbol).second)
         g.w.line(fmt::format("std::vector<{}> {};", g.ex.value_type(a.type),

@@ -148,13 +148,18 @@ class LoopWriter {
     w.line("// each pair of particles once: the term goes to i and, by its symmetry, +term or");
     w.line("// -term to j (nrt/half_cells.hpp: blocks in a fixed order, the same on any thread");
     w.line("// count); the equations follow in a loop of their own");
+    const auto in_fields = half_sum_fields(g_, loop_);
     for (std::size_t k = 0; k < loop_.sums.size(); ++k) {
       const auto& s = loop_.sums[k];
+      auto it = in_fields.find(s.id);
+      const std::string array =
+          it != in_fields.end() ? g_.ex.field_array(it->second) : fmt::format("S.h{}", s.id);
       w.line(fmt::format(
-          "nrt::zero_sums(S.h{}, n);  // {}: {}", s.id,
+          "nrt::zero_sums({}, n);  // {}: {}{}", array,
           comment_text(inst(s).call ? inst(s).call->callee : "pair"),
-          cell_half_[k].parity == lower::Parity::antisymmetric ? "antisymmetric" : "symmetric"));
-      w.line(fmt::format("{0}* const H{1} = S.h{1}.data();", g_.ex.value_type(s.type), s.id));
+          cell_half_[k].parity == lower::Parity::antisymmetric ? "antisymmetric" : "symmetric",
+          it != in_fields.end() ? " (its equation then overwrites it)" : ""));
+      w.line(fmt::format("{}* const H{} = {}.data();", g_.ex.value_type(s.type), s.id, array));
     }
     w.open("nrt::half_cells(L, n, [&](const int i) {");
     std::vector<const lower::PairSum*> all;

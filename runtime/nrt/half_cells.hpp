@@ -16,7 +16,8 @@
 ///     receives its terms in an order fixed by the list alone. The result is therefore the same
 ///     bits on any thread count and across a restart (the list is a function of the array order, r,
 ///     ref and n: nrt/verlet.hpp), also when n <= parallel_min_cells runs it serially.
-///   - nrt::zero_sums(v, n): the sum array of a pass, n zeros (its capacity kept across steps).
+///   - nrt::zero_sums(v, n): the sum array of a pass, its first n entries zeroed (grown to n if
+///     shorter; a field's array, which also holds the ghosts, keeps its size).
 /// Needs: rows that write only entries i and real j of i's list, and read nothing the pass
 /// writes.
 #include <algorithm>
@@ -82,7 +83,7 @@ void half_cells(const PairList& L, int n, F&& row) {
 
 template <class T>
 void zero_sums(std::vector<T>& v, int n) {
-  v.resize(static_cast<std::size_t>(n));
+  if (v.size() < static_cast<std::size_t>(n)) v.resize(static_cast<std::size_t>(n));
   T* p = v.data();
   parallel_run(n > parallel_min, [&] {
 #pragma omp for schedule(static) nowait
