@@ -61,7 +61,9 @@ fi
 notes=()
 install_peer() {  # package: installs it when missing and we may; prints nothing on success
   local pkg=$1
-  if dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+  # (grep without -q reads all its input: under pipefail, grep -q exiting at the first match
+  # kills the writer with SIGPIPE and the pipeline fails: apt-cache policy did, every time)
+  if dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep "install ok installed" >/dev/null; then
     return 0
   fi
   if [[ $install -eq 0 || $quick -eq 1 ]]; then
@@ -72,10 +74,10 @@ install_peer() {  # package: installs it when missing and we may; prints nothing
     notes+=("$pkg is not installed and installing it needs root")
     return 1
   fi
-  if ! apt-cache policy "$pkg" 2>/dev/null | grep -q 'Candidate: [0-9]'; then
+  if ! apt-cache policy "$pkg" 2>/dev/null | grep 'Candidate: [0-9]' >/dev/null; then
     apt-get update -qq >/dev/null 2>&1 || true
   fi
-  if ! apt-cache policy "$pkg" 2>/dev/null | grep -q 'Candidate: [0-9]'; then
+  if ! apt-cache policy "$pkg" 2>/dev/null | grep 'Candidate: [0-9]' >/dev/null; then
     notes+=("$pkg is not available from apt here")
     return 1
   fi
