@@ -107,7 +107,7 @@ bool skin_may_be_positive(const ast::Program& p, const std::vector<const ast::Ex
 
 std::string verlet_reach(const Gen& g) {
   const auto& lp = g.lp;
-  if (!g.opt.verlet || !lp.fused || !lp.writes_r || !lp.has_pairs) return "";
+  if (!g.opt.verlet || !lp.fused || !lp.has_pairs) return "";
   std::vector<std::string> radii;
   std::vector<const ast::Expr*> exprs;  // nullptr: `within cell`
   for (const auto& st : lp.stages) {
@@ -129,7 +129,8 @@ std::string verlet_reach(const Gen& g) {
       if (std::find(radii.begin(), radii.end(), text) == radii.end()) radii.push_back(text);
     }
   }
-  if (radii.empty() || !skin_may_be_positive(g.p, exprs)) return "";
+  // particles that never move keep their first list whatever the skin
+  if (radii.empty() || (lp.writes_r && !skin_may_be_positive(g.p, exprs))) return "";
   std::string reach = radii[0];
   for (std::size_t k = 1; k < radii.size(); ++k)
     reach = fmt::format("nrt::max({}, {})", reach, radii[k]);

@@ -88,6 +88,14 @@ struct Fixture {
   }
 };
 
+/// Options for the tests of the cell loop: without them, neighbour passes over particles that
+/// never move (most fixtures here) read a Verlet list built once (StillParticlesKeep…).
+CodegenOptions cells() {
+  CodegenOptions o;
+  o.verlet = false;
+  return o;
+}
+
 void build_case(Fixture& f) {
   auto& b = f.b;
   b.field("int");  // a field named like a C++ keyword
@@ -177,11 +185,11 @@ TEST(Codegen, FusedAndUnfusedGiveDifferentLoopsSameEquations) {
   };
   Fixture fused;
   build(fused);
-  const std::string one = fused.generate();
+  const std::string one = fused.generate(cells());
   Fixture separate;
   build(separate);
   separate.lp = lower_program(separate.b.done(), separate.diags, LowerOptions{false});
-  const std::string two = generate_cpp(separate.lp, separate.sm, {});
+  const std::string two = generate_cpp(separate.lp, separate.sm, cells());
   auto count = [](const std::string& s, const std::string& what) {
     std::size_t n = 0;
     for (std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
@@ -238,7 +246,7 @@ TEST(Codegen, QuarterPowersAndEvenDistancePowersAvoidPow) {
   f.b.field("a");
   f.b.eq("q", B::bin(ast::BinaryOp::pow, f.b.name("c"), B::num(1.5)));
   f.b.eq("a", f.b.pair(B::bin(ast::BinaryOp::pow, f.b.name("d_ij"), B::num(2))));
-  const std::string cpp = f.generate();
+  const std::string cpp = f.generate(cells());
   EXPECT_THAT(cpp, HasSubstr("nrt::qpow(P.f_c[i], 6)"));
   EXPECT_THAT(cpp, HasSubstr("s0 += d2;"));
   EXPECT_THAT(cpp, Not(HasSubstr("nrt::pow(")));
@@ -355,7 +363,7 @@ TEST(Codegen, HalfPowersInLanesUseTheRsqrtRefinement) {
                          ast::WithinKind::all));
   f.b.eq("w", f.b.pair(B::add(pw(soft(), -2.5), pw(soft(), -0.75)), ast::WithinKind::all));
   f.b.eq("c", f.b.pair(B::bin(BinaryOp::div, mj(), pw(soft(), 1.5))));  // within cell
-  const std::string cpp = f.generate();
+  const std::string cpp = f.generate(cells());
   EXPECT_THAT(cpp, HasSubstr("nrt::for_each_other(i, n, [&](const int j, const int l, auto& Q) {"));
   EXPECT_THAT(cpp, HasSubstr("((P.f_m[j] * Q.qpow((d2 + 0.01), -6)) * r_ij)"));
   EXPECT_THAT(cpp, HasSubstr("(P.f_m[j] * Q.qpow((d2 + 0.01), -2))"));
@@ -385,7 +393,7 @@ TEST(Codegen, VectorChainsDivideScalarsFirst) {
   f.b.eq("b", f.b.pair(B::bin(BinaryOp::div, B::mul(f.b.name("n_ij"), mj()), f.b.name("d_ij"))));
   f.b.eq("c", f.b.pair(B::mul(mj(), f.b.name("n_ij"))));
   f.b.eq("u", f.b.pair(B::bin(BinaryOp::div, f.b.name("n_ij"), f.b.name("d_ij"))));
-  const std::string cpp = f.generate();
+  const std::string cpp = f.generate(cells());
   EXPECT_THAT(cpp, HasSubstr("(((P.f_m[i] * P.f_m[j]) / d_ij) * n_ij)"));
   EXPECT_THAT(cpp, HasSubstr("((P.f_m[j] / d_ij) * n_ij)"));
   EXPECT_THAT(cpp, HasSubstr("(P.f_m[j] * n_ij)"));  // already last: as written
@@ -411,7 +419,7 @@ TEST(Codegen, PairSumsOnlyWhereEveryUserNeedsThem) {
   f.b.eq("c", B::num(2));  // no sum: any condition
   f.b.eq("a", f.b.pair(f.b.at("m", Side::j)), people(f.b));
   f.b.eq("q", B::add(f.b.name("q"), f.b.pair(f.b.at("m", Side::j))), people(f.b));
-  const std::string cpp = f.generate();
+  const std::string cpp = f.generate(cells());
   EXPECT_THAT(
       cpp, HasSubstr("if ((static_cast<double>(P.gid[i]) == 1.0)) {  " + std::string(guard_note)));
   EXPECT_EQ(count_of(cpp, guard_note), 1u);
@@ -426,7 +434,7 @@ TEST(Codegen, PairSumsOnlyWhereEveryUserNeedsThem) {
   unguarded.b.field("q");
   unguarded.b.eq("a", unguarded.b.pair(unguarded.b.at("m", Side::j)), people(unguarded.b));
   unguarded.b.eq("q", unguarded.b.pair(unguarded.b.at("m", Side::j)));
-  EXPECT_THAT(unguarded.generate(), Not(HasSubstr(guard_note)));
+  EXPECT_THAT(unguarded.generate(cells()), Not(HasSubstr(guard_note)));
 
   Fixture other;  // two different conditions
   other.b.field("m");
@@ -435,7 +443,7 @@ TEST(Codegen, PairSumsOnlyWhereEveryUserNeedsThem) {
   other.b.eq("a", other.b.pair(other.b.at("m", Side::j)), people(other.b));
   other.b.eq("q", other.b.pair(other.b.at("m", Side::j)),
              B::bin(ast::BinaryOp::eq, other.b.name("gid"), B::num(2)));
-  EXPECT_THAT(other.generate(), Not(HasSubstr(guard_note)));
+  EXPECT_THAT(other.generate(cells()), Not(HasSubstr(guard_note)));
 
   Fixture written;  // the condition reads a field the loop writes (before the sum's user)
   written.b.field("m");
@@ -444,7 +452,7 @@ TEST(Codegen, PairSumsOnlyWhereEveryUserNeedsThem) {
   written.b.eq("c", B::num(1));
   written.b.eq("a", written.b.pair(written.b.at("m", Side::j)),
                B::bin(ast::BinaryOp::gt, written.b.name("c"), B::num(0)));
-  EXPECT_THAT(written.generate(), Not(HasSubstr(guard_note)));
+  EXPECT_THAT(written.generate(cells()), Not(HasSubstr(guard_note)));
 }
 
 /// The stages of `lp` as a string: P a plain loop, C<k> a neighbour pass with k sums, each
@@ -509,7 +517,7 @@ TEST(Codegen, SumsOfAGuardedEquationOnlyWhereItHolds) {
   f.b.field("a");
   f.b.eq("c", f.b.pair(f.b.at("m", Side::j)));
   f.b.eq("a", f.b.pair(B::mul(f.b.at("m", Side::j), f.b.at("m", Side::j))), people(f.b));
-  const std::string cpp = f.generate();
+  const std::string cpp = f.generate(cells());
   EXPECT_EQ(loop_shapes(f.lp), "C2:2");
   for (const auto& st : f.lp.stages)
     if (const auto* l = std::get_if<lower::Loop>(&st); l && l->sums.size() == 2) {
@@ -533,7 +541,7 @@ TEST(Codegen, SumsOfAGuardedEquationOnlyWhereItHolds) {
   written.b.eq("c", written.b.pair(written.b.at("m", Side::j)));
   written.b.eq("a", written.b.pair(written.b.at("m", Side::j)),
                B::bin(ast::BinaryOp::gt, written.b.name("c"), B::num(0)));
-  EXPECT_THAT(written.generate(), Not(HasSubstr("every sum of the pass")));
+  EXPECT_THAT(written.generate(cells()), Not(HasSubstr("every sum of the pass")));
 }
 
 /// Neighbour passes between two position updates share one pair list (the first records it),
@@ -572,6 +580,30 @@ TEST(Codegen, NeighbourPassesBetweenPositionUpdatesShareAPairList) {
   lone.b.field("d");
   lone.b.eq("c", lone.b.pair(lone.b.at("d", Side::j)));
   EXPECT_THAT(lone.generate(), Not(HasSubstr("pair_list")));
+}
+
+/// Particles that never move: the neighbour passes read a Verlet list built once (no position
+/// update ever asks to rebuild it), also when the radius leaves no skin (Cahn-Hilliard's radius
+/// is its cell size); with `verlet = false` they scan the cells.
+TEST(Codegen, StillParticlesKeepAVerletListBuiltOnce) {
+  Fixture f;
+  f.b.field("c");
+  f.b.field("d");
+  f.b.eq("c", f.b.pair(f.b.at("d", Side::j)));
+  f.b.eq("d", f.b.pair(f.b.at("c", Side::j)));
+  const std::string cpp = f.generate();
+  EXPECT_THAT(cpp, HasSubstr("nrt::VerletList<2>& verlet() {"));
+  EXPECT_EQ(count_of(cpp, "VL.prepare("), 2u);
+  EXPECT_THAT(cpp, Not(HasSubstr("VL.moved(")));
+  EXPECT_THAT(cpp, Not(HasSubstr("nb.stencil_size()")));
+  Fixture g;
+  g.b.field("c");
+  g.b.field("d");
+  g.b.eq("c", g.b.pair(g.b.at("d", Side::j)));
+  g.b.eq("d", g.b.pair(g.b.at("c", Side::j)));
+  const std::string scan = g.generate(cells());
+  EXPECT_THAT(scan, Not(HasSubstr("VL.prepare(")));
+  EXPECT_THAT(scan, HasSubstr("nb.stencil_size()"));
 }
 
 /// With radii that do not change during the run, every neighbour pass reads the Verlet list,
