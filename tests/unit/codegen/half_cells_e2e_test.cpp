@@ -127,7 +127,7 @@ TEST_F(HalfCellsE2E, EqualsTheFullLoopToRoundingAndConservesMomentum) {
       ASSERT_EQ(h.n, 3375u);
       ASSERT_EQ(h.n, f.n);
       ASSERT_TRUE(std::equal(h.id.begin(), h.id.end(), f.id.begin())) << a << " " << name;
-      for (const char* field : {"f", "phi", "v", "u"})
+      for (const char* field : {"f", "phi", "v", "u", "Gv"})
         EXPECT_LT(relative_difference(h.find_field(field), f.find_field(field)), 1e-12)
             << a << " " << name << ": " << field;
       if (a == "mixed") {
