@@ -11,49 +11,16 @@
 #include <vector>
 
 #include "nrt/case.hpp"
+#include "pair_case.hpp"
 
 namespace {
 
-using nrt::Boundary;
 using V = nrt::Vec<3>;
 
-struct Case3 {
-  static constexpr int dim = 3;
-  struct Fields : nrt::Particles<3> {
-    template <class F>
-    void visit(F&&) {}
-  };
-  struct Globals {
-    double dt = 1.0;
-    template <class F>
-    void visit(F&& f) {
-      f("dt", dt, nrt::GlobalKind::var);
-    }
-  };
-};
+using naut::test::Case3;
 
-/// n random particles in a box with a periodic, a symmetric and a cut-off axis (the lists then
-/// hold periodic images and mirrors), cells of `cell`.
 void fill(nrt::State<Case3>& s, int n, double cell, unsigned seed) {
-  nrt::CaseInfo<3> info;
-  info.domain.min = V{0.0, 0.0, 0.0};
-  info.domain.max = V{1.0, 1.1, 0.9};
-  info.domain.cell = V::splat(cell);
-  info.domain.boundary[0] = Boundary::periodic;
-  info.domain.boundary[1] = Boundary::symmetric;
-  info.domain.boundary[2] = Boundary::cutoff;
-  s.setup(info);
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  s.resize_arrays(n);
-  s.n = n;
-  for (int i = 0; i < n; ++i) {
-    s.p.r[i] = V{u(gen) * 0.999, u(gen) * 1.099, u(gen) * 0.899};
-    s.p.id[i] = i;
-    s.p.gid[i] = 0;
-  }
-  s.next_id = n;
-  s.stale = true;
+  naut::test::fill(s, n, 0, seed, cell);
 }
 
 std::vector<int> row(const nrt::PairList& L, int i) {

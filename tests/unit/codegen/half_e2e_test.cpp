@@ -76,17 +76,7 @@ TEST_F(HalfE2E, ThreadsAndRestartGiveTheSameBits) {
   }
 }
 
-/// max |x - y| / max |y| over one field's values.
-double relative_difference(const nrt::io::Array* x, const nrt::io::Array* y) {
-  EXPECT_TRUE(x && y);
-  if (!x || !y || x->data.size() != y->data.size()) return 1.0;
-  double diff = 0.0, scale = 0.0;
-  for (std::size_t k = 0; k < x->data.size(); ++k) {
-    diff = std::max(diff, std::abs(x->data[k] - y->data[k]));
-    scale = std::max(scale, std::abs(y->data[k]));
-  }
-  return scale > 0.0 ? diff / scale : diff;
-}
+using naut::test::relative_difference;
 
 TEST_F(HalfE2E, EqualsTheFullLoopToRoundingAndConservesMomentum) {
   ASSERT_EQ(run("./half --quiet --out h --threads 2"), 0);
