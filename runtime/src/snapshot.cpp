@@ -77,6 +77,12 @@ std::string restore_state(StateBase& s, const io::Snapshot& snap) {
       if (snap.n > 0) std::memset(data_of(a), 0, snap.n * a.elem_size);
       continue;
     }
+    if (!src && std::strcmp(a.name, "nrt.list_r") == 0) {
+      // the Verlet list's reference positions, from a build without the list (--no-fusion, an
+      // older nautc for particles that never move): the list starts afresh from r, as at t = 0
+      if (snap.n > 0) std::memcpy(data_of(a), snap.r.data(), snap.n * a.elem_size);
+      continue;
+    }
     if (!src)
       return fmt::format("the file has no field '{}'{}", a.name,
                          a.traits.output ? ""

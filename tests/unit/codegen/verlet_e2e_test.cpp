@@ -72,6 +72,30 @@ TEST_F(VerletE2E, RestartAndThreadCountGiveTheSameBits) {
   }
 }
 
+// An output without the list's reference positions (here of the --no-fusion build, which has no
+// list) restarts the Verlet build: its list starts afresh from r, as at t = 0.
+TEST_F(VerletE2E, RestartsFromAnOutputWithoutTheListsPositions) {
+  ASSERT_EQ(run("./plain --quiet --out plain_out --threads 1"), 0);
+  const auto start = read("plain_out/step_000001.vtk");
+  ASSERT_EQ(start.find_field("nrt.list_r"), nullptr);
+  std::string err;
+  ASSERT_EQ(run("./verlet --quiet --out from_plain --threads 1 --restart plain_out/step_000001.vtk",
+                &err),
+            0)
+      << err;
+  const auto a = read("from_plain/step_000003.vtk"), b = read("plain_out/step_000003.vtk");
+  ASSERT_EQ(a.n, b.n);
+  ASSERT_GT(a.n, 0u);
+  EXPECT_NE(a.find_field("nrt.list_r"), nullptr);
+  double worst = 0.0;  // the same grains, in any order: compare by id
+  for (std::size_t k = 0; k < b.n; ++k)
+    for (std::size_t q = 0; q < a.n; ++q)
+      if (a.id[q] == b.id[k])
+        for (int c = 0; c < a.dim; ++c)
+          worst = std::max(worst, std::abs(a.r[q * a.dim + c] - b.r[k * b.dim + c]));
+  EXPECT_LT(worst, 1e-9);
+}
+
 TEST_F(VerletE2E, MatchesScanningTheCellsEveryStep) {
   ASSERT_EQ(run("./verlet --quiet --out v --threads 1"), 0);
   ASSERT_EQ(run("./plain --quiet --out p --threads 1"), 0);
