@@ -85,8 +85,9 @@ int run_compile(int argc, char** argv) {
   app.add_flag("--debug", a.build.debug, "build with debug information (-g; -O0 unless --opt)");
   app.add_flag("--no-fusion", no_fusion, "one loop per equation (no loop or pair-pass fusion)");
   app.add_flag("--no-half", no_half,
-               "all-pairs passes (`within all`) visit every ordered pair, even where the sums are "
-               "proved (anti)symmetric and each pair could be visited once (Newton's third law)");
+               "pair passes (`within all` and neighbour passes) visit every ordered pair, even "
+               "where the sums are proved (anti)symmetric and each pair could be visited once "
+               "(Newton's third law)");
   app.add_flag("--no-invariants", no_invariants,
                "neighbour passes compute every term per pair, even one that reads only the "
                "neighbour's values (m[j] / rho[j]) and could be computed once per particle");
