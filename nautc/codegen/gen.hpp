@@ -85,6 +85,12 @@ std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& 
 /// equation without `where`, history or buffer, of its shape, that assigns a field no pair
 /// body reads and that neither it nor an equation before it in the loop reads (half.cpp).
 std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop);
+/// Inside the pair body of such a pass: sum s's term added to i (`s<id>`) and, with its sign,
+/// to a real j (`H<id>[j]`); split into the rest c<id> and the factors a<id>, b<id> of
+/// lower::PairSplit, under the sum's guard at i or j (half.cpp).
+void emit_half_term(Gen& g, const lower::Loop& loop, const lower::PairSum& s,
+                    const lower::PairSplit& split, const ExprContext& c,
+                    const std::string& comment);
 /// True when every neighbour pass of the step visits each pair once: the Verlet list then holds
 /// only the entries j > i (half.cpp).
 bool verlet_half(const Gen& g);

@@ -159,6 +159,82 @@ std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop) {
   return out;
 }
 
+namespace {
+
+/// The condition where a sum of a pass visiting each pair once is needed (PairSum::guard, or
+/// the loop's), at i and at j; empty when it is needed everywhere (or the condition draws
+/// random numbers, which only hold at i).
+std::pair<std::string, std::string> half_guard(const Gen& g, const lower::Loop& loop,
+                                               const lower::PairSum& s) {
+  const ast::Expr* guard = s.guard ? s.guard : loop.guard;
+  if (!guard) return {};
+  ExprContext at_i, at_j;
+  at_i.where = at_j.where = Where::particle;
+  at_j.swap_sides = true;
+  std::string gi = "(" + g.ex.emit(*guard, at_i) + ")", gj = "(" + g.ex.emit(*guard, at_j) + ")";
+  if (gi.find("s.rand(") != std::string::npos) return {};
+  return {gi, gj};
+}
+
+/// The product of a split's one-sided factors (a divisor as its reciprocal).
+std::string side_factors(const Gen& g, const lower::PairSplit& split, const ExprContext& c) {
+  std::string num, den;
+  for (const auto& f : split.factors) {
+    std::string& to = f.divides ? den : num;
+    to += (to.empty() ? "" : " * ") + g.ex.emit(*f.expr, c);
+  }
+  if (num.empty()) num = "1.0";
+  return den.empty() ? num : fmt::format("{} / ({})", num, den);
+}
+
+/// A summand with one-sided factors F: F(i, j) c to i and ±F(j, i) c to j.
+void split_term(Gen& g, const lower::PairSum& s, const lower::PairSplit& split,
+                const ExprContext& c, const std::string& gi, const std::string& gj,
+                const std::string& comment) {
+  Writer& w = g.w;
+  const auto& in = instance_of(g, s);
+  const char* sign = split.parity == Parity::antisymmetric ? "-" : "+";
+  std::map<const ast::Expr*, std::string> ones;
+  for (const auto& f : split.factors) ones[f.expr] = "1.0";
+  ExprContext rest = c, swapped = c;
+  rest.replace = &ones;
+  swapped.swap_sides = true;
+  w.line(fmt::format("const {} c{} = {};{} without its one-sided factors", g.ex.value_type(s.type),
+                     s.id, g.ex.emit_as(*in.sum, s.type, rest),
+                     comment.empty() ? "  //" : comment));
+  w.line(fmt::format("const double a{} = {};  // the factors seen from i", s.id,
+                     side_factors(g, split, c)));
+  w.line(fmt::format("const double b{} = {};  // ... and from j", s.id,
+                     side_factors(g, split, swapped)));
+  w.line(fmt::format("{}{} += a{} * c{};", gi.empty() ? "" : "if (" + gi + ") ",
+                     g.ex.sum_local(s.id), s.id, s.id));
+  w.line(fmt::format("if ({}j < n) H{}[j] {}= b{} * c{};  // a ghost's own row gives it its term",
+                     gj.empty() ? "" : gj + " && ", s.id, sign, s.id, s.id));
+}
+
+}  // namespace
+
+void emit_half_term(Gen& g, const lower::Loop& loop, const lower::PairSum& s,
+                    const lower::PairSplit& split, const ExprContext& c,
+                    const std::string& comment) {
+  Writer& w = g.w;
+  const auto& in = instance_of(g, s);
+  const std::string type = g.ex.value_type(s.type), t = fmt::format("t{}", s.id);
+  const char* sign = split.parity == Parity::antisymmetric ? "-" : "+";
+  const auto [gi, gj] = half_guard(g, loop, s);
+  if (!gi.empty()) w.open(fmt::format("if ({} || {}) {{  // needed only where this holds", gi, gj));
+  if (split.factors.empty()) {
+    w.line(fmt::format("const {} {} = {};{}", type, t, g.ex.emit_as(*in.sum, s.type, c), comment));
+    w.line(
+        fmt::format("{}{} += {};", gi.empty() ? "" : "if (" + gi + ") ", g.ex.sum_local(s.id), t));
+    w.line(fmt::format("if ({}j < n) H{}[j] {}= {};  // a ghost's own row gives it its term",
+                       gj.empty() ? "" : gj + " && ", s.id, sign, t));
+  } else {
+    split_term(g, s, split, c, gi, gj, comment);
+  }
+  if (!gi.empty()) w.close();
+}
+
 std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& loop) {
   if (!g.opt.half || loop.kind != lower::LoopKind::cells || verlet_reach(g).empty()) return {};
   return lower::half_cells_splits(g.p, loop);

@@ -571,72 +571,7 @@ class LoopWriter {
     std::size_t k = 0;
     while (k < loop_.sums.size() && loop_.sums[k].id != s.id) ++k;
     assert(k < cell_half_.size() && "internal compiler error: a sum without its split");
-    const lower::PairSplit& split = cell_half_[k];
-    const std::string type = g_.ex.value_type(s.type), t = fmt::format("t{}", s.id);
-    const char* sign = split.parity == lower::Parity::antisymmetric ? "-" : "+";
-    const auto [gi, gj] = half_guard(s);
-    if (!gi.empty())
-      w.open(fmt::format("if ({} || {}) {{  // needed only where this holds", gi, gj));
-    if (split.factors.empty()) {
-      w.line(
-          fmt::format("const {} {} = {};{}", type, t, g_.ex.emit_as(*in.sum, s.type, c), comment));
-      w.line(fmt::format("{}{} += {};", gi.empty() ? "" : "if (" + gi + ") ", g_.ex.sum_local(s.id),
-                         t));
-      w.line(fmt::format("if ({}j < n) H{}[j] {}= {};  // a ghost's own row gives it its term",
-                         gj.empty() ? "" : gj + " && ", s.id, sign, t));
-    } else {
-      split_term(s, split, c, gi, gj, comment);
-    }
-    if (!gi.empty()) w.close();
-  }
-
-  /// A summand with one-sided factors F: F(i, j) c to i and ±F(j, i) c to j.
-  void split_term(const lower::PairSum& s, const lower::PairSplit& split, const ExprContext& c,
-                  const std::string& gi, const std::string& gj, const std::string& comment) {
-    Writer& w = g_.w;
-    const auto& in = inst(s);
-    const char* sign = split.parity == lower::Parity::antisymmetric ? "-" : "+";
-    std::map<const ast::Expr*, std::string> ones;
-    for (const auto& f : split.factors) ones[f.expr] = "1.0";
-    ExprContext rest = c, swapped = c;
-    rest.replace = &ones;
-    swapped.swap_sides = true;
-    w.line(fmt::format("const {} c{} = {};{} without its one-sided factors",
-                       g_.ex.value_type(s.type), s.id, g_.ex.emit_as(*in.sum, s.type, rest),
-                       comment.empty() ? "  //" : comment));
-    w.line(
-        fmt::format("const double a{} = {};  // the factors seen from i", s.id, factors(split, c)));
-    w.line(fmt::format("const double b{} = {};  // ... and from j", s.id, factors(split, swapped)));
-    w.line(fmt::format("{}{} += a{} * c{};", gi.empty() ? "" : "if (" + gi + ") ",
-                       g_.ex.sum_local(s.id), s.id, s.id));
-    w.line(fmt::format("if ({}j < n) H{}[j] {}= b{} * c{};  // a ghost's own row gives it its term",
-                       gj.empty() ? "" : gj + " && ", s.id, sign, s.id, s.id));
-  }
-
-  /// The condition where a sum of a pass visiting each pair once is needed (PairSum::guard, or
-  /// the loop's), at i and at j; empty when it is needed everywhere (or the condition draws
-  /// random numbers, which only hold at i).
-  std::pair<std::string, std::string> half_guard(const lower::PairSum& s) const {
-    const ast::Expr* guard = s.guard ? s.guard : loop_.guard;
-    if (!guard) return {};
-    ExprContext at_i, at_j;
-    at_i.where = at_j.where = Where::particle;
-    at_j.swap_sides = true;
-    std::string gi = "(" + g_.ex.emit(*guard, at_i) + ")",
-                gj = "(" + g_.ex.emit(*guard, at_j) + ")";
-    if (gi.find("s.rand(") != std::string::npos) return {};
-    return {gi, gj};
-  }
-
-  /// The product of a split's one-sided factors (a divisor as its reciprocal).
-  std::string factors(const lower::PairSplit& split, const ExprContext& c) const {
-    std::string num, den;
-    for (const auto& f : split.factors) {
-      std::string& to = f.divides ? den : num;
-      to += (to.empty() ? "" : " * ") + g_.ex.emit(*f.expr, c);
-    }
-    if (num.empty()) num = "1.0";
-    return den.empty() ? num : fmt::format("{} / ({})", num, den);
+    emit_half_term(g_, loop_, s, cell_half_[k], c, comment);  // half.cpp
   }
 
   /// `s0 += term`, in a lane-split all-pairs pass `nrt::lane_add(s0_l, l, term)`, in the MPI
