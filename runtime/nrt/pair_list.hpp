@@ -196,14 +196,41 @@ class PairList {
   static int fill_bounded(const NB& nb, const V* r, int i, double reach2, bool self, int lo,
                           int* out, int room) {
     const V ri = r[i];
-    const int ci = nb.cell_of(i);
     int c = 0;
-    for (int o = 0; o < nb.stencil_size(); ++o) {
-      const int cell = ci + nb.stencil(o);
-      c = scan_cell(r, ri, i, reach2, self, std::max(lo, nb.cell_begin(cell)), nb.cell_end(cell),
-                    out, c, room);
-    }
+    for_each_range(nb, i, lo, [&](int j, int e) {
+      c = scan_cell(r, ri, i, reach2, self, j, e, out, c, room);
+      return true;
+    });
     return c;
+  }
+
+  /// f(j, e) for the index ranges of i's stencil cells in the stencil's order, from index lo on:
+  /// the three cells of a row along x as one range when their entries are consecutive (no ghost
+  /// cell between them), so a sparse grid (a sphere or two per cell) costs 9 scans, not 27, with
+  /// the same entries in the same order. Stops when f returns false.
+  template <class NB, class F>
+  static void for_each_range(const NB& nb, int i, int lo, F&& f) {
+    const int ci = nb.cell_of(i), size = nb.stencil_size();
+    const bool rows = size % 3 == 0 && nb.stencil(1) == nb.stencil(0) + 1 &&
+                      nb.stencil(2) == nb.stencil(0) + 2;  // x-stride 1 (the cell order)
+    for (int o = 0; o < size;) {
+      const int cell = ci + nb.stencil(o);
+      if (rows) {
+        const int b0 = nb.cell_begin(cell), e0 = nb.cell_end(cell);
+        const int b1 = nb.cell_begin(cell + 1), e1 = nb.cell_end(cell + 1);
+        const int b2 = nb.cell_begin(cell + 2), e2 = nb.cell_end(cell + 2);
+        o += 3;
+        if (e0 == b1 && e1 == b2) {
+          if (!f(std::max(lo, b0), e2)) return;
+          continue;
+        }
+        if (!f(std::max(lo, b0), e0) || !f(std::max(lo, b1), e1) || !f(std::max(lo, b2), e2))
+          return;
+        continue;
+      }
+      ++o;
+      if (!f(std::max(lo, nb.cell_begin(cell)), nb.cell_end(cell))) return;
+    }
   }
 
   /// The candidates of i among one cell's entries [j, e), written from out[c] on while they fit
@@ -253,12 +280,8 @@ class PairList {
   template <class NB, class V>
   static int count_within(const NB& nb, const V* r, int i, double reach2, bool self, int lo) {
     const V ri = r[i];
-    const int ci = nb.cell_of(i);
     int c = 0;
-    for (int o = 0; o < nb.stencil_size(); ++o) {
-      const int cell = ci + nb.stencil(o);
-      int j = std::max(lo, nb.cell_begin(cell));
-      const int e = nb.cell_end(cell);
+    for_each_range(nb, i, lo, [&](int j, const int e) {
 #ifdef NRT_PAIR_LIST_SIMD
       if constexpr (list_simd::enabled<V>) {
         for (; j < e; j += 8)
@@ -269,23 +292,23 @@ class PairList {
         const V d = r[j] - ri;
         c += keep_pair(d, reach2, self, j, i);
       }
-    }
+      return true;
+    });
     return c;
   }
 
-  /// Writes the `count` candidates of i into out[0, count) (scan_cell, cell by cell); the cells
-  /// after the one holding the last candidate are not scanned.
+  /// Writes the `count` candidates of i into out[0, count) (scan_cell, range by range); the
+  /// ranges after the one holding the last candidate are not scanned.
   template <class NB, class V>
   static void fill_packed(const NB& nb, const V* r, int i, double reach2, bool self, int lo,
                           int* out, int count) {
     const V ri = r[i];
-    const int ci = nb.cell_of(i);
     int c = 0;
-    for (int o = 0; o < nb.stencil_size() && c < count; ++o) {  // done once all are found
-      const int cell = ci + nb.stencil(o);
-      c = scan_cell(r, ri, i, reach2, self, std::max(lo, nb.cell_begin(cell)), nb.cell_end(cell),
-                    out, c, count);
-    }
+    if (count == 0) return;
+    for_each_range(nb, i, lo, [&](int j, int e) {
+      c = scan_cell(r, ri, i, reach2, self, j, e, out, c, count);
+      return c < count;  // done once all are found
+    });
   }
 
   int n_ = 0, slots_ = 0, passes_ = 0;
