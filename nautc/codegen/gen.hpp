@@ -45,6 +45,10 @@ struct Gen {
 
   /// pair_invariants()' results, computed once per loop.
   mutable std::map<const lower::Loop*, std::vector<PairInvariant>> invariants;
+  /// cell_half_splits()' and half_sum_fields()' results, computed once per loop (the scratch
+  /// struct, the invariants and every loop's writer ask for them).
+  mutable std::map<const lower::Loop*, std::vector<lower::PairSplit>> splits;
+  mutable std::map<const lower::Loop*, std::map<int, int>> sum_fields;
 };
 
 /// How an all-pairs loop runs on MPI ranks (mpi.cpp): a ring pass of r and at most one scalar

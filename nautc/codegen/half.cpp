@@ -125,7 +125,8 @@ bool pair_bodies_read(const Gen& g, const lower::Loop& loop, int sym) {
 }  // namespace
 
 std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop) {
-  std::map<int, int> out;
+  if (auto it = g.sum_fields.find(&loop); it != g.sum_fields.end()) return it->second;
+  std::map<int, int>& out = g.sum_fields[&loop];
   if (cell_half_splits(g, loop).empty()) return out;
   std::set<int> taken;
   for (const auto& s : loop.sums) {
@@ -236,8 +237,11 @@ void emit_half_term(Gen& g, const lower::Loop& loop, const lower::PairSum& s,
 }
 
 std::vector<lower::PairSplit> cell_half_splits(const Gen& g, const lower::Loop& loop) {
-  if (!g.opt.half || loop.kind != lower::LoopKind::cells || verlet_reach(g).empty()) return {};
-  return lower::half_cells_splits(g.p, loop);
+  if (auto it = g.splits.find(&loop); it != g.splits.end()) return it->second;
+  std::vector<lower::PairSplit>& out = g.splits[&loop];
+  if (g.opt.half && loop.kind == lower::LoopKind::cells && !verlet_reach(g).empty())
+    out = lower::half_cells_splits(g.p, loop);
+  return out;
 }
 
 bool verlet_half(const Gen& g) {
