@@ -29,7 +29,9 @@ namespace nrt {
 #endif
 // Neighbour passes and pair-list builds: the 567-particle particle damper took 0.41 s on two
 // threads against 0.32 s on one with 256 here (each pass wakes the sleeping second thread,
-// GOMP_SPINCOUNT=1000), 0.32 s on both with 1024; the 1,165-particle evacuation still gains.
+// GOMP_SPINCOUNT=1000), 0.32 s on both with 1024; the 1,165-particle evacuation gained then
+// (2026-12-25 07:00), but took 26 ns/p-step on two threads against 21.7 on one at 09:22-10:18
+// with another load on the second vCPU (bench/README.md).
 #ifndef NRT_PARALLEL_MIN_CELLS
 #define NRT_PARALLEL_MIN_CELLS 1024
 #endif
