@@ -56,6 +56,8 @@ class PairList {
   /// slots_of / set_count, with the same branch-free cursor as `fill`).
   void start(int n) {
     n_ = n;
+    span_ = -1;  // the recording layout holds every candidate (never a half list)
+    half_ = false;
     if (slots_ < 8) slots_ = 8;
     resize_exact(count_, static_cast<std::size_t>(n), 0);
     resize_exact(begin_, static_cast<std::size_t>(n) + 1, 0);

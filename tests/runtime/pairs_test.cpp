@@ -177,6 +177,28 @@ TEST(PairList, RecordedByAPassThenCompletedWhenAParticleOverflows) {
   EXPECT_TRUE(list.complete());
 }
 
+// A recording pass after a half build: the list is then a full one, and its span is that of the
+// recorded entries (other positions here), not the half build's cached value.
+TEST(PairList, RecordingAfterAHalfBuildIsFullAndRecomputesItsSpan) {
+  nrt::State<Case3> s;
+  fill(s, 300, 0, 5u);
+  nrt::PairList list;
+  list.build(s.neighbours(), s.p.r.data(), s.n, 0.01, false, true);
+  ASSERT_TRUE(list.half());
+  const int half_span = list.half_span();
+  fill(s, 300, 60, 6u);
+  const auto& nb = s.neighbours();
+  record(s, nb, list, 0.04);
+  while (!list.complete()) record(s, nb, list, 0.04);
+  EXPECT_FALSE(list.half());
+  int span = 0;
+  for (int i = 0; i < s.n; ++i)
+    for (int k = list.begin(i); k < list.end(i); ++k)
+      if (list.at(k) < s.n) span = std::max(span, list.at(k) - i);
+  EXPECT_NE(span, half_span);
+  EXPECT_EQ(list.half_span(), span);
+}
+
 TEST(PairLanes, EveryOtherParticleOnceInItsLane) {
   for (const int n : {1, 2, 7, 8, 9, 16, 17, 40}) {
     for (int i = 0; i < n; ++i) {
