@@ -110,12 +110,12 @@ std::pair<double, double> mean_abs_and_mean_c(const nrt::io::Snapshot& s) {
 
 // To the paper's end, 150 s: the phases have formed (mean |c| far above the 0.5 of the initial
 // noise and still rising as the domains coarsen, c bounded near ±1) and the total of c is
-// conserved. The paper's model puts mean |c| at 150 s at 0.7975 ± 0.0053 over 40 random initial
-// fields (0.785–0.807; the default seed gives 0.793), so the issue's "above 0.8" holds for 15 of
-// the 40 (README, check_model.py). The band 0.77–0.83 is 5–6 standard deviations of that spread
-// each way. (It is not a sharp check of the Laplacian's scale: scaled by 0.8 or 1.25 it gives 0.810
-// or 0.791; SphereOperators checks the scale to 2 %.) The next test shows 0.8 is passed as the
-// coarsening goes on.
+// conserved. The paper's model puts mean |c| at 150 s at 0.7965 ± 0.0058 over 100 random initial
+// fields (--seed 0 … 99: 0.778–0.812; the default seed, 0, gives 0.793), so the issue's "above
+// 0.8" holds for 23 of the 100 (README, seeds.py, check_model.py). The band 0.77–0.83 is about 5
+// standard deviations of that spread each way. (It is not a sharp check of the Laplacian's scale:
+// scaled by 0.8 or 1.25 it gives 0.810 or 0.791; SphereOperators checks the scale to 2 %.) The
+// next test shows 0.8 is passed as the coarsening goes on.
 TEST(PaperCases, CahnHilliardPhasesSeparateByThePapersEnd) {
   const auto files = run_to_end("cahn_hilliard_sphere", "end_cahn_hilliard");
   ASSERT_GE(files.size(), 10u);
@@ -139,8 +139,8 @@ TEST(PaperCases, CahnHilliardPhasesSeparateByThePapersEnd) {
   EXPECT_GT(*std::min_element(c.begin(), c.end()), -1.1);
 }
 
-// The same case run on to t = 240 s: mean |c| passes 0.8 (at about 170 s here) as the interface
-// length keeps falling.
+// The same case run on to t = 240 s: mean |c| passes 0.8 (at about 171 s here; by 209 s for each
+// of the 100 seeds of seeds.py, 0.823 ± 0.006 at 240 s) as the interface length keeps falling.
 TEST(PaperCases, CahnHilliardMeanAbsCPasses08AsTheDomainsCoarsen) {
   const auto files = run_to_end("cahn_hilliard_sphere", "long_cahn_hilliard", "--end-time 240");
   ASSERT_GE(files.size(), 10u);
