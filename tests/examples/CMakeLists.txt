@@ -4,6 +4,8 @@
 #                              to cases that run like the hand-written ones; the Cahn–Hilliard
 #                              case's sph.L0 on its sphere has the surface Laplacian's scale (one
 #                              more small compile, about 6 s).
+#   test_example_figures (e2e) each example's README "Run" block, carried out as written in a
+#                              fresh copy, draws the figure the README shows (about 40 s of runs).
 #   test_examples_slow  (slow) each paper case runs to its end; its qualitative result is computed
 #                              from the output files.
 # The tests share one nautc build cache (work/cache), so every compile after the first is a hit.
@@ -19,6 +21,12 @@ naut_gtest(test_examples e2e
   DEPS nrt PROPERTIES TIMEOUT 300)
 target_compile_definitions(test_examples PRIVATE ${NAUT_EXAMPLES_DEFS})
 add_dependencies(test_examples nautc nrt)
+
+naut_gtest(test_example_figures e2e
+  SOURCES example_util.cpp figures_test.cpp
+  DEPS nrt PROPERTIES TIMEOUT 900)
+target_compile_definitions(test_example_figures PRIVATE ${NAUT_EXAMPLES_DEFS})
+add_dependencies(test_example_figures nautc nrt)
 
 naut_gtest(test_examples_slow slow
   SOURCES example_util.cpp paper_cases_test.cpp
