@@ -156,6 +156,7 @@ int Driver::prepare() {
   if (opt_.restart)
     if (int rc = restore_from(*opt_.restart); rc != exit_ok) return rc;
   info_ = h_.setup();
+  if (s_.has_error()) return fail_user(s_.error());
   if (opt_.seed)
     s_.seed = *opt_.seed;
   else if (!restarted_)

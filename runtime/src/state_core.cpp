@@ -1,5 +1,8 @@
 // nrt::StateCore<D>: confinement, cell-list rebuilds and particle sets (D = 1, 2, 3).
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <variant>
@@ -12,9 +15,63 @@
 
 namespace nrt {
 
+namespace {
+/// Bytes of memory this process may use: the physical memory, or the address-space limit
+/// (`ulimit -v`) when that is lower (0 when neither is known).
+double available_memory() {
+  const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
+  double bytes = pages * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  rlimit limit{};
+  if (getrlimit(RLIMIT_AS, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY) {
+    const double as = static_cast<double>(limit.rlim_cur);
+    bytes = bytes > 0 ? std::min(bytes, as) : as;
+  }
+  return bytes > 0 ? bytes : 0.0;
+}
+
+/// What is wrong with a domain whose entries come from params (`--set`), or "" (nautc checks
+/// constant ones): every entry finite, cell > 0, max - min >= cell along each axis, and a dense
+/// cell list (9 bytes a cell, padding layers included, indexed by int) that fits in half the
+/// memory available here.
+template <int D>
+std::string domain_error(const Domain<D>& dom) {
+  double cells = 1;
+  for (int a = 0; a < D; ++a) {
+    const double lo = dom.min[a], hi = dom.max[a], c = dom.cell[a];
+    const std::string axis = D > 1 ? fmt::format(" along {}", "xyz"[a]) : "";
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(c))
+      return fmt::format(
+          "the domain's min, max and cell{} must be finite (min {}, max {}, cell {})", axis, lo, hi,
+          c);
+    if (!(c > 0)) return fmt::format("the cell size must be positive{}, not {}", axis, c);
+    if (!(hi > lo))
+      return fmt::format("the domain's max must be above its min{} ({} <= {})", axis, hi, lo);
+    if (hi - lo < c)
+      return fmt::format("the domain is smaller than one cell{} ({} < {})", axis, hi - lo, c);
+    cells *= std::floor((hi - lo) / c + 1e-9) + 2.0;
+  }
+  if (cells > 2147483647.0)
+    return fmt::format(
+        "the domain has {:.3g} cells, more than the cell list can index (2.1e9): "
+        "use a larger cell",
+        cells);
+  const double memory = available_memory(), gib = 1024.0 * 1024.0 * 1024.0;
+  if (memory > 0 && cells * 9.0 > memory / 2)
+    return fmt::format(
+        "the domain's cell list of {:.3g} cells ({:.1f} GiB) does not fit in half "
+        "of the {:.1f} GiB of memory available here: use a larger cell",
+        cells, cells * 9.0 / gib, memory / gib);
+  return "";
+}
+}  // namespace
+
 template <int D>
 void StateCore<D>::setup(const CaseInfo<D>& info) {
   info_ = info;
+  if (const std::string e = domain_error(info.domain); !e.empty()) {
+    setup_error(e);
+    return;
+  }
   nb_.setup(info.domain);
   source_dir = info.source_dir;
   stale = true;
@@ -151,12 +208,11 @@ Range StateCore<D>::add_lattice(const Vec<D>& origin, const Vec<D>& size, const 
     }
   // Positions alone take D doubles a particle; every field and the cell list take more. Refuse
   // a set whose positions would not fit in half the machine's memory (rather than bad_alloc).
-  const double pages = static_cast<double>(sysconf(_SC_PHYS_PAGES));
-  const double memory = pages * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+  const double memory = available_memory();
   if (memory > 0 && static_cast<double>(total) * D * 8.0 * 4.0 > memory) {
     setup_error(
-        fmt::format("a lattice (gid {}) of {} particles does not fit in this machine's "
-                    "{:.1f} GiB of memory",
+        fmt::format("a lattice (gid {}) of {} particles does not fit in the {:.1f} GiB "
+                    "of memory available here",
                     group, total, memory / (1024.0 * 1024.0 * 1024.0)));
     return Range{n, n, {}};
   }

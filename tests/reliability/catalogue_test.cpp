@@ -218,6 +218,20 @@ class Executable : public ::testing::Test {
   std::string exe_;
 };
 
+// A domain (from a param) whose cell list fits the int index but not the memory: under an
+// address-space limit of 300 MB, 3e6 x 4 cells of 1 m (1.8e7 with the padding layers, 0.15 GiB)
+// are more than half of what the process may use, so the set-up refuses them instead of
+// failing in an allocation.
+TEST_F(Executable, ACellListLargerThanHalfTheMemoryIsRefused) {
+  const auto before = names_in(dir_);
+  const Result r =
+      run(dir_, "/bin/sh", {"-c", "ulimit -v 300000 && exec " + exe_ + " --quiet --set L=3e6"});
+  expect_rejected({"cell list beyond the memory", "", "probe: error:",
+                   "the domain's cell list of 1.8e+07 cells (0.2 GiB) does not fit in half of "
+                   "the 0.3 GiB of memory available here: use a larger cell"},
+                  r, dir_, before);
+}
+
 TEST_F(Executable, BadPointFilesAreRejectedWithTheirLine) {
   const std::vector<Row> rows = {
       {"empty", "", "pts.xyz:", "no points"},
@@ -345,7 +359,8 @@ TEST_F(Executable, BadArgumentsAreRejectedNamingTheOption) {
       {{"set to a word", "", "", "--set k: 'abc' is not a number"}, {"--set", "k=abc"}},
       {{"set to NaN", "", "", "--set k: 'nan' is not a number"}, {"--set", "k=nan"}},
       {{"set to overflow", "", "", "'1e400' is not a number"}, {"--set", "k=1e400"}},
-      {{"set an unknown param", "", "", "--set zz: no param of that name (params: dt0, x0, nx, k)"},
+      {{"set an unknown param", "", "",
+        "--set zz: no param of that name (params: dt0, x0, nx, k, L)"},
        {"--set", "zz=1"}},
       {{"word seed", "", "", "--seed expects a non-negative integer, got 'x'"}, {"--seed", "x"}},
       {{"empty out", "", "", "--out expects a directory, got ''"}, {"--out", ""}},
@@ -357,6 +372,13 @@ TEST_F(Executable, BadArgumentsAreRejectedNamingTheOption) {
       {{"lattice too large", "", "", "a lattice (gid 0) of 2000000000 particles does not fit"},
        {"--set", "nx=1e9"}},
       {{"negative lattice size", "", "", "has size -1 and spacing 1 in x"}, {"--set", "nx=-1"}},
+      {{"domain max below min", "", "", "the domain's max must be above its min along x (-1 <= 0)"},
+       {"--set", "L=-1"}},
+      {{"domain below one cell", "", "", "the domain is smaller than one cell along x (0.5 < 1)"},
+       {"--set", "L=0.5"}},
+      {{"domain of too many cells", "", "",
+        "the domain has 6e+09 cells, more than the cell list can index (2.1e9)"},
+       {"--set", "L=1e9"}},
       {{"particles outside the domain", "", "",
         "particle 1 of the set with gid 0 starts outside the domain: (-2.5, 0.5) is not within "
         "[0, 4] in x"},
@@ -367,7 +389,7 @@ TEST_F(Executable, BadArgumentsAreRejectedNamingTheOption) {
     args.insert(args.begin(), "--quiet");
     expect_row(row, args);
   }
-  EXPECT_EQ(rows.size(), 25u);
+  EXPECT_EQ(rows.size(), 28u);
 }
 
 }  // namespace

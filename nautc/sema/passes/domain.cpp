@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 
 #include "sema/evaluate.hpp"
@@ -51,6 +52,46 @@ void check_boundary(Context& ctx, const ast::Expr& e) {
   }
 }
 
+// The runtime's cell list is dense: (n_a + 2) cells along each axis a (one layer of padding
+// cells at each end), n_a = floor(extent / cell + 1e-9) (nrt::Domain::cells), indexed by int.
+// Each cell costs 9 bytes (two int bounds and a padding flag).
+constexpr double max_cells = 2147483647.0;  // INT_MAX: the largest cell index
+constexpr double many_cells = 1e8;          // 0.9 GB of cell list: likely a cell set too small
+
+// A large count to two digits: 1.0e12, 2.1e9.
+std::string approx(double x) {
+  const int e = static_cast<int>(std::floor(std::log10(x)));
+  double m = std::round(x / std::pow(10.0, e) * 10.0) / 10.0;
+  int shift = 0;
+  if (m >= 10.0) m /= 10.0, shift = 1;
+  std::string digits = std::to_string(static_cast<int>(std::round(m * 10.0)));
+  return digits.substr(0, 1) + "." + digits.substr(1, 1) + "e" + std::to_string(e + shift);
+}
+
+void check_cell_count(Context& ctx, const ast::DomainEntry& cell, const std::vector<double>& lo,
+                      const std::vector<double>& hi, const std::vector<double>& c) {
+  double total = 1;
+  std::string grid;
+  for (int k = 0; k < ctx.dim; ++k) {
+    const auto a = static_cast<std::size_t>(k);
+    const double n = std::max(1.0, std::floor((hi[a] - lo[a]) / c[a] + 1e-9));
+    total *= n + 2;
+    grid += (k ? " x " : "") + format_number(n);
+  }
+  if (total <= many_cells) return;
+  const std::string what =
+      "the domain has " + grid + " cells (" + approx(total) + " with the padding layers)";
+  const std::string fix =
+      "; the cell is likely too small (it needs to be only as large as the largest interaction "
+      "radius), or the box too large";
+  if (total > max_cells)
+    ctx.error(cell.value->range, what + ", more than the cell list can index (2.1e9)" + fix);
+  else
+    ctx.warning(cell.value->range, what + ": the cell list alone takes " +
+                                       format_number(std::round(total * 9.0 / 1e8) / 10.0) + " GB" +
+                                       fix);
+}
+
 void check_box(Context& ctx, const std::map<std::string, const ast::DomainEntry*>& entries) {
   auto get = [&](const char* k) {
     auto it = entries.find(k);
@@ -86,6 +127,7 @@ void check_box(Context& ctx, const std::map<std::string, const ast::DomainEntry*
       return;
     }
   }
+  if (!c.empty()) check_cell_count(ctx, *cell, a, b, c);
 }
 
 }  // namespace
