@@ -120,6 +120,10 @@ void write_global(Gen& g, const lower::GlobalSet& gs);
 void write_reduce(Gen& g, const lower::Reduce& r);
 /// Writes `nrt::Status Case::step(nrt::CaseState<Case>& s) { … }` (step.cpp).
 void emit_step(Gen& g);
+/// Before a neighbour pass: for each of its pair radii that reads a var or field the step writes,
+/// `return s.radius_exceeded(...)` when the radius (its largest value over the particles) has
+/// grown beyond the smallest cell width (Case::create checks the start).
+void emit_step_radius_checks(Gen& g, const lower::Loop& loop);
 /// Writes `struct Scratch` (the step's scratch arrays), nothing if the step needs none.
 void emit_scratch(Gen& g);
 

@@ -2,6 +2,8 @@
 // Case::output_interval.
 #include <fmt/format.h>
 
+#include <set>
+
 #include "codegen/gen.hpp"
 #include "lower/walk.hpp"
 
@@ -66,33 +68,74 @@ void emit_field_init(Gen& g, int s, const std::vector<int>& snapshot_sets) {
   g.w.close();
 }
 
+/// The largest value of a pair radius that is not a compile-time constant, as C++ (per-particle
+/// radii: the largest of a particle with itself, R[i] + R[j] at j = i).
+std::string largest_radius(Gen& g, const ast::Expr& within) {
+  const std::string radius = g.ex.emit(within, particle_ctx());
+  if (within.type.locality < Locality::per_particle) return radius;
+  return fmt::format("s.reduce_max(s.n, [&](int i) {{ const int j = i; (void)j; return {}; }})",
+                     radius);
+}
+
+std::string pair_name(const ast::PairInstance& inst) {
+  return inst.call ? inst.call->callee : std::string("pair");
+}
+
+/// The smallest cell width, as a statement defining `cell`.
+void emit_smallest_cell(Gen& g) {
+  g.w.line("double cell = s.info().domain.cell[0];");
+  g.w.line(
+      fmt::format("for (int a = 1; a < {}; ++a) cell = nrt::min(cell, s.info().domain.cell[a]);",
+                  g.p.dimensions));
+}
+
 /// A pair radius that is not a compile-time constant must not exceed the cell size.
 void emit_radius_checks(Gen& g) {
   for (const auto& inst : g.p.pair_instances) {
     if (inst.within_kind != ast::WithinKind::expr || !inst.within) continue;
     if (inst.within->type.locality == Locality::constant) continue;
-    const bool per_particle = inst.within->type.locality >= Locality::per_particle;
-    ExprContext c = particle_ctx();
-    std::string radius = g.ex.emit(*inst.within, c);
-    if (per_particle)  // the largest radius of a particle with itself: R[i] + R[j] at j = i
-      radius = fmt::format(
-          "s.reduce_max(s.n, [&](int i) {{ const int j = i; (void)j; return {}; }})", radius);
-    std::string name = inst.call ? inst.call->callee : std::string("pair");
     g.w.open("{");
-    g.w.line("const double radius = " + radius + ";");
-    g.w.line("double cell = s.info().domain.cell[0];");
-    g.w.line(
-        fmt::format("for (int a = 1; a < {}; ++a) cell = nrt::min(cell, s.info().domain.cell[a]);",
-                    g.p.dimensions));
+    g.w.line("const double radius = " + largest_radius(g, *inst.within) + ";");
+    emit_smallest_cell(g);
     g.w.line(fmt::format(
         "if (radius > cell) s.setup_error(std::string({}) + \": interaction radius \" + "
         "std::to_string(radius) + \" exceeds the cell size \" + std::to_string(cell));",
-        cpp_string(name)));
+        cpp_string(pair_name(inst))));
     g.w.close();
   }
 }
 
+/// Whether `e` reads a symbol in `written`.
+bool reads_any(const ast::Program& p, const ast::Expr& e, const std::set<int>& written) {
+  const int s = lower::symbol_of(p, e);
+  if (s >= 0 && written.count(s)) return true;
+  bool found = false;
+  lower::for_each_child(e, [&](const ast::Expr& c) { found = found || reads_any(p, c, written); });
+  return found;
+}
+
 }  // namespace
+
+void emit_step_radius_checks(Gen& g, const lower::Loop& loop) {
+  if (!g.p.step) return;
+  std::set<int> written;
+  for (const auto& eq : g.p.step->equations)
+    if (const int s = g.p.find(eq.lhs.name); s >= 0) written.insert(s);
+  std::set<int> seen;  // one check per pair instance
+  for (const auto& sum : loop.sums) {
+    const auto& inst = g.p.pair_instances.at(sum.instance);
+    if (inst.within_kind != ast::WithinKind::expr || !inst.within) continue;
+    if (inst.within->type.locality <= Locality::param) continue;
+    if (!reads_any(g.p, *inst.within, written) || !seen.insert(sum.instance).second) continue;
+    g.w.open("{  // " + comment_text(pair_name(inst)) +
+             "'s radius changes during the run: a pair beyond one cell would be missed");
+    g.w.line("const double radius = " + largest_radius(g, *inst.within) + ";");
+    emit_smallest_cell(g);
+    g.w.line(fmt::format("if (!(radius <= cell)) return s.radius_exceeded({}, radius, cell);",
+                         cpp_string(pair_name(inst))));
+    g.w.close();
+  }
+}
 
 void emit_create(Gen& g) {
   g.w.blank();

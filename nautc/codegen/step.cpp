@@ -271,6 +271,7 @@ class LoopWriter {
     if (loop_.kind == LoopKind::all_pairs && stores && g_.lp.has_pairs)
       w.line("s.neighbours();  // sort now: a later pass must not reorder the stored sums");
     if (loop_.kind == LoopKind::cells) {
+      emit_step_radius_checks(g_, loop_);
       if (verlet_)
         w.line(half_list_ ? "const auto& L = VL.prepare(s, P.r, P.nrt_list_r, reach_max, false, "
                             "true);  // kept or rebuilt, only j > i"

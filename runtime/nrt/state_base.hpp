@@ -81,6 +81,11 @@ class StateBase {
   double param(const char* name, double default_value);
   /// A set-up error (bad points file, radius above the cell size...): run() exits 1 with it.
   void setup_error(const std::string& message);
+  /// A pair radius that has grown beyond the smallest cell width during the run (the cell list
+  /// would miss the pairs farther apart than one cell): records the message, naming the pair, the
+  /// radius, the cell and the time, and returns Status::failed (the run stops with exit 2 and its
+  /// last good state, as for a non-finite value).
+  Status radius_exceeded(const char* pair, double radius, double cell);
   bool has_error() const { return !error_.empty(); }
   const std::string& error() const { return error_; }
   void clear_error() { error_.clear(); }

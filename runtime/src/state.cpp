@@ -188,6 +188,15 @@ void StateBase::setup_error(const std::string& message) {
   if (error_.empty()) error_ = message;
 }
 
+Status StateBase::radius_exceeded(const char* pair, double radius, double cell) {
+  setup_error(
+      fmt::format("{}: the interaction radius has grown to {} at t = {} (step {}), beyond "
+                  "the cell size {}: pairs more than one cell apart would be missed (use "
+                  "a cell at least as large as the largest radius)",
+                  pair, radius, t, step + 1, cell));
+  return Status::failed;
+}
+
 namespace {
 std::string format_value(const double* v, int components) {
   if (components == 1) return fmt::format("{}", v[0]);

@@ -244,6 +244,25 @@ TEST_F(E2E, NonFiniteValueStopsWithExitCode2) {
   EXPECT_THAT(r.err, HasSubstr("particle id 2"));
 }
 
+// A radius that the step makes grow past the cell: exit 2 at the pass where it first exceeds the
+// cell (the fourth step's: 0.25, 0.5 and 1 are within, 2 is not), naming the pair; the outputs up
+// to t = 3, the last good state, are there. Without the growth the run completes.
+TEST_F(E2E, ARadiusGrownBeyondTheCellStopsWithExitCode2) {
+  compile("growing_radius", "growing_radius");
+  const Result still = exe("growing_radius", "--out still");
+  EXPECT_EQ(still.code, 0) << still.err;
+  for (const auto& [set, pair] : {std::pair{"grow_R", "touching"}, {"grow_h", "neighbours"}}) {
+    const std::string out = std::string("out_") + set;
+    const Result r = exe("growing_radius", "--out " + out + " --set " + set + "=1");
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_THAT(r.err, HasSubstr(std::string(pair) + ": the interaction radius has grown to 2 at "
+                                                     "t = 3 (step 4), beyond the cell size 1"));
+    const auto files = outputs(out);
+    ASSERT_EQ(files.size(), 4u) << set;  // t = 0, 1, 2 and 3
+    EXPECT_EQ(read(files.back()).time, 3.0);
+  }
+}
+
 // ------------------------------------------------------------------------- determinism
 
 /// Every output file of two runs, byte for byte.

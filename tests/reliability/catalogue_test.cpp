@@ -105,7 +105,7 @@ TEST(BadInput, NtlCasesAreRejectedWithALocatedMessage) {
             "particles q = file(\"pts.xyz\") gid = 1\n",
             ""),
        "bad.ntl:", "particle"},
-      {"max not above min", edit("max = [4, 4]", "max = [0, 4]"),
+      {"max not above min", edit("max = [L, 4]", "max = [0, 4]"),
        "bad.ntl:8:9:", "the domain's max must be above its min along x"},
       {"file() of nothing", edit("file(\"pts.xyz\")", "file(\"\")"), "bad.ntl:13:", "file"},
   };
