@@ -244,6 +244,16 @@ TEST_F(E2E, NonFiniteValueStopsWithExitCode2) {
   EXPECT_THAT(r.err, HasSubstr("particle id 2"));
 }
 
+// When every particle has left, a max over none is -inf: exit 2, and the message says that no
+// particles are left and how many left.
+TEST_F(E2E, AMaxOverNoParticlesLeftSaysSo) {
+  compile("all_leave", "all_leave");
+  const Result r = exe("all_leave", "--out out");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_THAT(r.err, HasSubstr("made global 'vmax' non-finite (vmax = -inf) at step 15, t = 3.5 "
+                               "(no particles are left: 16 left through the cutoff boundaries"));
+}
+
 // A radius that the step makes grow past the cell: exit 2 at the pass where it first exceeds the
 // cell (the fourth step's: 0.25, 0.5 and 1 are within, 2 is not), naming the pair; the outputs up
 // to t = 3, the last good state, are there. Without the growth the run completes.
