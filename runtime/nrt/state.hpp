@@ -73,6 +73,9 @@ class StateCore : public StateBase {
  protected:
   Vec<D>* positions() { return static_cast<Vec<D>*>(arrays[0].data(arrays[0].vec)); }
   Range append_positions(const double* xyz, int count, std::int32_t gid);
+  /// After a restart (the n particles came from the file): false, with a set-up error, when one
+  /// lies outside `dom` (the file was written with another domain).
+  bool restored_inside(const Domain<D>& dom);
 
   CaseInfo<D> info_{};
   Neighbours<D> nb_{};

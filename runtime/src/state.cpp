@@ -214,9 +214,10 @@ void StateBase::report_nonfinite(const char* equation, const char* name, int ind
     error_ = fmt::format("{} made global '{}' non-finite ({} = {}) at step {}, t = {}", equation,
                          name, name, what, step, t);
     if (n == 0)  // the likely cause: a max/min/mean over no particles
-      error_ += fmt::format(" (no particles are left: {} left through the cutoff boundaries; a "
-                            "max or min over none is -inf or +inf, a mean NaN)",
-                            removed);
+      error_ += fmt::format(
+          " (no particles are left: {} left through the cutoff boundaries; a "
+          "max or min over none is -inf or +inf, a mean NaN)",
+          removed);
   } else {
     error_ =
         fmt::format("{} made field '{}' non-finite for particle id {} ({} = {}) at step {}, t = {}",

@@ -72,9 +72,28 @@ void StateCore<D>::setup(const CaseInfo<D>& info) {
     setup_error(e);
     return;
   }
+  if (n > 0 && !restored_inside(info.domain)) return;  // particles restored from a --restart file
   nb_.setup(info.domain);
   source_dir = info.source_dir;
   stale = true;
+}
+
+template <int D>
+bool StateCore<D>::restored_inside(const Domain<D>& dom) {
+  const Vec<D>* r = positions();
+  for (int i = 0; i < n; ++i)
+    for (int a = 0; a < D; ++a) {
+      if (r[i][a] >= dom.min[a] && r[i][a] <= dom.max[a]) continue;
+      std::string at;
+      for (int b = 0; b < D; ++b) at += fmt::format("{}{}", b ? ", " : "", r[i][b]);
+      setup_error(
+          fmt::format("--restart: particle id {} at ({}) lies outside the domain, [{}, {}] "
+                      "in {}: the file was written with another domain (a param set "
+                      "differently?)",
+                      ids()[i], at, dom.min[a], dom.max[a], "xyz"[a]));
+      return false;
+    }
+  return true;
 }
 
 template <int D>

@@ -316,6 +316,10 @@ TEST_F(Executable, BadRestartFilesAreRejectedWithTheirPlace) {
              {"--quiet", "--out", "o", "--restart", "nothere.vtk"});
   expect_row({"a directory", "", "good", "directory"},
              {"--quiet", "--out", "o", "--restart", "good"});
+  // A good file, but the domain is set smaller than when it was written: a particle lies outside.
+  expect_row({"another domain", "", "error: --restart:",
+              "lies outside the domain, [0, 1] in x: the file was written with another domain"},
+             {"--quiet", "--out", "o", "--restart", "good/step_000001.vtk", "--set", "L=1"});
   write(dir_ / "text.h5", "not hdf5\n");
   expect_row({"not HDF5", "", "text.h5", "HDF5"},
              {"--quiet", "--out", "o", "--restart", "text.h5"});
@@ -334,7 +338,7 @@ TEST_F(Executable, BadRestartFilesAreRejectedWithTheirPlace) {
                {"--quiet", "--out", "o", "--restart", "bad.h5"});
     ++h5_rows;
   }
-  EXPECT_EQ(rows.size() + 4 + h5_rows, 16u);
+  EXPECT_EQ(rows.size() + 5 + h5_rows, 17u);
 }
 
 TEST_F(Executable, BadArgumentsAreRejectedNamingTheOption) {
