@@ -231,4 +231,29 @@ TEST(NautcMpi, SocialForceEvacuation) {
   check_case({"evacuation", EXAMPLES_DIR "/evacuation/evacuation.ntl", "--max-steps 40", 1e-10, 5});
 }
 
+// Run-time checks stop every rank alike: a pair radius that the step makes grow past the cell
+// (tests/e2e/cases/growing_radius.ntl: exit 2 at the fourth step, naming the pair) and a domain
+// param that inverts the box (exit 1, its own message rather than the grid cutter's).
+TEST(NautcMpi, RunTimeChecksStopEveryRank) {
+  fs::create_directories(work);
+  const CaseSpec growing{"growing", cases + "/../../e2e/cases/growing_radius.ntl", "", 0, 0};
+  ASSERT_EQ(build(growing, true), 0) << slurp(work + "/build_growing_mpi.stderr");
+  EXPECT_EQ(run(std::string(MPIEXEC) + " -n 2 ./growing_mpi --quiet --set grow_R=1 --out out_grow",
+                "growing_np2"),
+            2);
+  EXPECT_NE(slurp(work + "/growing_np2.stderr")
+                .find("touching: the interaction radius has grown to 2 at t = 3 (step 4)"),
+            std::string::npos)
+      << slurp(work + "/growing_np2.stderr");
+  const CaseSpec domain{"param_domain", cases + "/param_domain.ntl", "", 0, 0};
+  ASSERT_EQ(build(domain, true), 0) << slurp(work + "/build_param_domain_mpi.stderr");
+  EXPECT_EQ(run(std::string(MPIEXEC) + " -n 2 ./param_domain_mpi --quiet --set L=-1 --out out_pd",
+                "param_domain_np2"),
+            1);
+  const std::string err = slurp(work + "/param_domain_np2.stderr");
+  EXPECT_NE(err.find("the domain's max must be above its min along x (-1 <= 0)"), std::string::npos)
+      << err;
+  EXPECT_EQ(err.find("too many for the cell grid"), std::string::npos) << err;
+}
+
 }  // namespace

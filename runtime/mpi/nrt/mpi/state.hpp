@@ -59,6 +59,7 @@ class State : public nrt::State<Case> {
 
   void setup(const CaseInfo<D>& info) {
     Base::setup(info);
+    if (this->has_error()) return;  // a bad domain: the same on every rank, so none cuts it
     dec_.setup(comm_, info.domain);
     balanced_ = owners_ok_ = false;
   }
