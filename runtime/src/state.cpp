@@ -213,7 +213,7 @@ void StateBase::report_nonfinite(const char* equation, const char* name, int ind
   if (index < 0) {
     error_ = fmt::format("{} made global '{}' non-finite ({} = {}) at step {}, t = {}", equation,
                          name, name, what, step, t);
-    if (n == 0)  // the likely cause: a max/min/mean over no particles
+    if (n == 0 && removed > 0)  // the likely cause: a max/min/mean over no particles
       error_ += fmt::format(
           " (no particles are left: {} left through the cutoff boundaries; a "
           "max or min over none is -inf or +inf, a mean NaN)",
