@@ -96,30 +96,25 @@ void emit_half_values(Gen& g, const lower::Loop& loop) {
 
 namespace {
 
-/// Per sum id, its pair calls in `e`; `reads` is set when `e` reads the symbol `sym`.
-void scan_uses(const Gen& g, const ast::Expr& e, int sym, std::map<int, int>& uses, bool& reads) {
+/// Per sum id, its pair calls in `e`.
+void count_uses(const Gen& g, const ast::Expr& e, std::map<int, int>& uses) {
   if (const auto* c = std::get_if<ast::Call>(&e.node); c && c->kind == ast::CallKind::pair) {
     if (auto it = g.lp.sums.find(c); it != g.lp.sums.end()) ++uses[it->second.id];
   }
-  if ((std::holds_alternative<ast::NameRef>(e.node) ||
-       std::holds_alternative<ast::PairRef>(e.node)) &&
-      lower::symbol_of(g.p, e) == sym)
-    reads = true;
-  lower::for_each_child(e, [&](const ast::Expr& k) { scan_uses(g, k, sym, uses, reads); });
+  lower::for_each_child(e, [&](const ast::Expr& k) { count_uses(g, k, uses); });
 }
 
 /// True when some pair body of the loop (summand, lets, radius) reads the symbol.
 bool pair_bodies_read(const Gen& g, const lower::Loop& loop, int sym) {
-  std::map<int, int> ignored;
-  bool reads = false;
+  const std::set<int> one{sym};
   for (const auto& s : loop.sums) {
     const auto& in = g.p.pair_instances.at(s.instance);
-    if (in.sum) scan_uses(g, *in.sum, sym, ignored, reads);
-    if (in.within) scan_uses(g, *in.within, sym, ignored, reads);
+    if (in.sum && lower::reads_any(g.p, *in.sum, one)) return true;
+    if (in.within && lower::reads_any(g.p, *in.within, one)) return true;
     for (const auto& l : in.lets)
-      if (l.value) scan_uses(g, *l.value, sym, ignored, reads);
+      if (l.value && lower::reads_any(g.p, *l.value, one)) return true;
   }
-  return reads;
+  return false;
 }
 
 }  // namespace
@@ -134,10 +129,9 @@ std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop) {
     int user = -1, calls = 0;
     for (std::size_t k = 0; k < loop.body.size(); ++k) {
       std::map<int, int> uses;
-      bool ignored = false;
       const auto& eq = *loop.body[k].eq;
-      if (eq.rhs) scan_uses(g, *eq.rhs, -2, uses, ignored);
-      if (eq.where) scan_uses(g, *eq.where, -2, uses, ignored);
+      if (eq.rhs) count_uses(g, *eq.rhs, uses);
+      if (eq.where) count_uses(g, *eq.where, uses);
       if (uses.count(s.id)) user = static_cast<int>(k), calls += uses[s.id];
     }
     if (user < 0 || calls != 1) continue;
@@ -147,11 +141,11 @@ std::map<int, int> half_sum_fields(const Gen& g, const lower::Loop& loop) {
         pair_bodies_read(g, loop, a.symbol))
       continue;
     bool read_first = false;  // the old value read by the equation or one before it
+    const std::set<int> target{a.symbol};
     for (int k = 0; k <= user; ++k) {
-      std::map<int, int> ignored;
       const auto& eq = *loop.body[k].eq;
-      if (eq.rhs) scan_uses(g, *eq.rhs, a.symbol, ignored, read_first);
-      if (eq.where) scan_uses(g, *eq.where, a.symbol, ignored, read_first);
+      read_first = read_first || (eq.rhs && lower::reads_any(g.p, *eq.rhs, target)) ||
+                   (eq.where && lower::reads_any(g.p, *eq.where, target));
     }
     if (read_first) continue;
     out[s.id] = a.symbol;

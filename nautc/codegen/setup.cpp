@@ -105,15 +105,6 @@ void emit_radius_checks(Gen& g) {
   }
 }
 
-/// Whether `e` reads a symbol in `written`.
-bool reads_any(const ast::Program& p, const ast::Expr& e, const std::set<int>& written) {
-  const int s = lower::symbol_of(p, e);
-  if (s >= 0 && written.count(s)) return true;
-  bool found = false;
-  lower::for_each_child(e, [&](const ast::Expr& c) { found = found || reads_any(p, c, written); });
-  return found;
-}
-
 }  // namespace
 
 void emit_step_radius_checks(Gen& g, const lower::Loop& loop) {
@@ -126,7 +117,8 @@ void emit_step_radius_checks(Gen& g, const lower::Loop& loop) {
     const auto& inst = g.p.pair_instances.at(sum.instance);
     if (inst.within_kind != ast::WithinKind::expr || !inst.within) continue;
     if (inst.within->type.locality <= Locality::param) continue;
-    if (!reads_any(g.p, *inst.within, written) || !seen.insert(sum.instance).second) continue;
+    if (!lower::reads_any(g.p, *inst.within, written) || !seen.insert(sum.instance).second)
+      continue;
     g.w.open("{  // " + comment_text(pair_name(inst)) +
              "'s radius changes during the run: a pair beyond one cell would be missed");
     g.w.line("const double radius = " + largest_radius(g, *inst.within) + ";");

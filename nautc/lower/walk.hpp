@@ -59,6 +59,16 @@ inline int symbol_of(const ast::Program& p, const ast::Expr& e) {
   return -1;
 }
 
+/// Whether `e` reads one of the symbols in `symbols` (a name, a subscripted `x[i]`/`x[j]`, or
+/// the base of a component `v.x`), anywhere among the operands for_each_child visits.
+template <class Set>
+bool reads_any(const ast::Program& p, const ast::Expr& e, const Set& symbols) {
+  if (const int s = symbol_of(p, e); s >= 0 && symbols.count(s)) return true;
+  bool found = false;
+  for_each_child(e, [&](const ast::Expr& c) { found = found || reads_any(p, c, symbols); });
+  return found;
+}
+
 /// True for a module-qualified name (`dem.E0`), as opposed to a component (`v.x`).
 inline bool is_qualified_name(const ast::Program& p, const ast::Expr& e) {
   return std::holds_alternative<ast::Member>(e.node) && symbol_of(p, e) >= 0;

@@ -65,7 +65,7 @@ void half_cells(const PairList& L, int n, F&& row) {
   // threads), then helps with the others'.
   Chunks phase[HalfBlocks::max_colours];
   for (int c = 0; c < b.colours; ++c) phase[c].reset(b.in_phase(c), 1);
-  // fewer than four blocks: the phases cannot keep two threads busy
+  // fewer than two blocks per colour: the phases cannot keep two threads busy
   parallel_run(n > parallel_min_cells && b.count >= 2 * b.colours, [&] {
     for (int c = 0; c < b.colours; ++c) {
       if (c > 0) {

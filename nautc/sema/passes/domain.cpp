@@ -85,7 +85,8 @@ void check_cell_count(Context& ctx, const ast::DomainEntry& cell, const std::vec
       "; the cell is likely too small (it needs to be only as large as the largest interaction "
       "radius), or the box too large";
   if (total > max_cells)
-    ctx.error(cell.value->range, what + ", more than the cell list can index (2.1e9)" + fix);
+    ctx.error(cell.value->range,
+              what + ", more than the cell list can index (" + approx(max_cells) + ")" + fix);
   else
     ctx.warning(cell.value->range, what + ": the cell list alone takes " +
                                        format_number(std::round(total * 9.0 / 1e8) / 10.0) + " GB" +
